@@ -264,13 +264,22 @@ void Simulation::initialise(double rho, double ux, double uy)
 
 void Simulation::updateSolidVelocities()
 {
-    // v + omega x r of each (cell, disk) entry, for the solid term
+    // v + omega x r of each packet lane, for the solid term (the generic
+    // path computes its own from the disks)
+    solidsMoving_ = false;
     for (std::size_t e = 0; e < solids_.entries.size(); ++e)
     {
+        const int l = entryLane_[e];
+        if (l < 0)
+        {
+            continue;
+        }
         const SolidEntry& en = solids_.entries[e];
         const Disk& d = disks_[en.body];
-        entryUsx_[e] = d.vx - d.omega * en.ry;
-        entryUsy_[e] = d.vy + d.omega * en.rx;
+        laneUsx_[l] = d.vx - d.omega * en.ry;
+        laneUsy_[l] = d.vy + d.omega * en.rx;
+        solidsMoving_ = solidsMoving_ || laneUsx_[l] != 0.0
+            || laneUsy_[l] != 0.0;
     }
 }
 
@@ -296,8 +305,6 @@ void Simulation::setDisks(std::vector<Disk> disks, bool geometryChanged)
     entryB_.resize(solids_.entries.size());
     entryFx_.assign(solids_.entries.size(), 0.0);
     entryFy_.assign(solids_.entries.size(), 0.0);
-    entryUsx_.assign(solids_.entries.size(), 0.0);
-    entryUsy_.assign(solids_.entries.size(), 0.0);
     for (std::size_t s = 0; s < solids_.cells.size(); ++s)
     {
         const SolidCell& c = solids_.cells[s];
@@ -320,44 +327,112 @@ void Simulation::setDisks(std::vector<Disk> disks, bool geometryChanged)
 
 void Simulation::buildSegments()
 {
+    // A row is cut where the kernel changes; each run ends in one masked
+    // vector, which with ~25 runs a row (disks of ~15 cells, 800 cells)
+    // cost more than the IMB arithmetic itself.  So the IMB kernel runs on
+    // "packets" of whole vectors: the cells of one or more disks, padded
+    // with the fluid cells next to them (B = 0, where the IMB update is the
+    // TRT one) and swallowing fluid gaps shorter than minFluidRun; fluid
+    // runs are cut to whole vectors, their rest joins the next packet.
+    // Only row ends and cells shared by two disks (generic path) leave
+    // partial vectors.
+    constexpr int vec = 8;
+    constexpr int minFluidRun = 24;
     segments_.clear();
     rowSegment_.assign(grid_.ny + 1, 0);
+    laneB_.clear();
+    entryLane_.assign(solids_.entries.size(), -1);
+    const int xEnd = grid_.nx - 1;
     for (int y = 0; y < grid_.ny; ++y)
     {
         rowSegment_[y] = static_cast<int>(segments_.size());
-        for (int x = 1; x < grid_.nx - 1; ++x)
+        if (setup_.bc.y == BoundaryY::wall && (y == 0 || y == grid_.ny - 1))
+        {
+            continue;  // every node of a wall row takes the generic path
+        }
+        // 0 fluid, 1 one disk, 2 shared
+        auto kindOf = [&](int x)
         {
             const int sc = solids_.cellToSolid[grid_.index(x, y)];
-            int kind = 0;
-            int e = -1;
-            if (sc >= 0)
+            return sc < 0 ? 0 : solids_.cells[sc].count == 1 ? 1 : 2;
+        };
+        auto gapEnd = [&](int x)
+        {
+            while (x < xEnd && kindOf(x) == 0) { ++x; }
+            return x;
+        };
+        int x = 1;
+        while (x < xEnd)
+        {
+            const int k = kindOf(x);
+            if (k == 2)
             {
-                const SolidCell& c = solids_.cells[sc];
-                // One disk: the vectorised kernel (a separate B = 1 kernel
-                // was tried: the extra short runs cost more than the
-                // skipped collision saves); shared cells: generic path
-                kind = c.count == 1 ? 1 : 2;
-                e = c.first;
+                int x1 = x + 1;
+                while (x1 < xEnd && kindOf(x1) == 2) { ++x1; }
+                segments_.push_back({x, x1, 2, -1});
+                x = x1;
+                continue;
             }
-            if
-            (
-                !segments_.empty()
-             && static_cast<int>(segments_.size()) > rowSegment_[y]
-             && segments_.back().kind == kind && kind != 2
-             && segments_.back().x1 == x
-             && (kind == 0 || segments_.back().entry0
-                    + (x - segments_.back().x0) == e)
-            )
+            if (k == 0)
             {
-                segments_.back().x1 = x + 1;
+                const int g1 = gapEnd(x);
+                if (g1 == xEnd || g1 - x >= minFluidRun)
+                {
+                    const int x1 =
+                        g1 == xEnd ? xEnd : x + (g1 - x) / vec * vec;
+                    segments_.push_back({x, x1, 0, -1});
+                    x = x1;
+                    continue;
+                }
             }
-            else
+            // A packet from x
+            const int p0 = x;
+            bool solid = false;
+            while (x < xEnd)
             {
-                segments_.push_back({x, x + 1, kind, e});
+                const int kx = kindOf(x);
+                if (kx == 2)
+                {
+                    break;
+                }
+                if (kx == 1 || (x - p0) % vec != 0)
+                {
+                    solid = solid || kx == 1;
+                    ++x;
+                    continue;
+                }
+                const int g1 = gapEnd(x);
+                if (g1 == xEnd || g1 - x >= minFluidRun)
+                {
+                    break;
+                }
+                x = g1;
+            }
+            if (!solid)
+            {
+                // Short fluid gap before a shared cell
+                segments_.push_back({p0, x, 0, -1});
+                continue;
+            }
+            const int lane0 = static_cast<int>(laneB_.size());
+            segments_.push_back({p0, x, 1, lane0});
+            for (int xl = p0; xl < x; ++xl)
+            {
+                const int sc = solids_.cellToSolid[grid_.index(xl, y)];
+                if (sc >= 0)
+                {
+                    entryLane_[solids_.cells[sc].first] =
+                        static_cast<int>(laneB_.size());
+                }
+                laneB_.push_back(sc >= 0 ? cellB_[sc] : 0.0);
             }
         }
     }
     rowSegment_[grid_.ny] = static_cast<int>(segments_.size());
+    laneUsx_.assign(laneB_.size(), 0.0);
+    laneUsy_.assign(laneB_.size(), 0.0);
+    laneFx_.assign(laneB_.size(), 0.0);
+    laneFy_.assign(laneB_.size(), 0.0);
 }
 
 
@@ -467,19 +542,24 @@ void Simulation::sweep(const C& coll)
         }
         // Interior x = 1 .. nx-2: every source is inside in x, rows are
         // wrapped in y through per-row offsets
-        kernel::RowArgs a;
+        double* src[9];
+        double* dst[9];
+        std::ptrdiff_t off[9];
         for (int i = 0; i < D2Q9::Q; ++i)
         {
-            a.s[i] = pdf_.src(i);
-            a.d[i] = A == Access::pull ? pdf_.dst(i) : pdf_.src(i);
+            src[i] = pdf_.src(i);
+            dst[i] = A == Access::pull ? pdf_.dst(i) : pdf_.src(i);
             const std::size_t srcRow =
                 g.index(0, Grid::wrap(y - D2Q9::cy(i), g.ny));
-            a.off[i] = static_cast<std::ptrdiff_t>(row0)
+            off[i] = static_cast<std::ptrdiff_t>(row0)
                 - static_cast<std::ptrdiff_t>(srcRow) + D2Q9::cx(i);
         }
-        a.rho = rho_.data();
-        a.ux = ux_.data();
-        a.uy = uy_.data();
+        // Node k of the interior kernels is x = k + 1
+        const std::size_t base = row0 + 1;
+        const kernel::RowArgs a = kernel::rowArgs<A>
+        (
+            src, dst, base, off, rho_.data(), ux_.data(), uy_.data()
+        );
         auto fluidRun = [&](const kernel::RowArgs& ra, std::size_t n0,
                             std::size_t n1)
         {
@@ -519,51 +599,73 @@ void Simulation::sweep(const C& coll)
                 edgeNode(x);
                 continue;
             }
-            kernel::RowArgs e = a;
+            std::ptrdiff_t offEdge[9];
             for (int i = 0; i < D2Q9::Q; ++i)
             {
-                if (x == 0 && D2Q9::cx(i) == 1) { e.off[i] -= g.nx; }
-                if (x == g.nx - 1 && D2Q9::cx(i) == -1) { e.off[i] += g.nx; }
+                offEdge[i] = off[i];
+                if (x == 0 && D2Q9::cx(i) == 1) { offEdge[i] -= g.nx; }
+                if (x == g.nx - 1 && D2Q9::cx(i) == -1) { offEdge[i] += g.nx; }
             }
-            fluidRun(e, n, n + 1);
+            fluidRun
+            (
+                kernel::rowArgs<A>
+                (
+                    src, dst, n, offEdge, rho_.data(), ux_.data(), uy_.data()
+                ),
+                0, 1
+            );
         }
+        // The IMB kernel on a packet; moving: std::bool_constant
+        auto packetRun = [&](auto moving, const kernel::SolidArgs& sa,
+                             std::size_t n0, std::size_t n1)
+        {
+            constexpr bool M = decltype(moving)::value;
+            if (!force)
+            {
+                kernel::solidRun<A, StoreMacro, false, false, M>
+                (
+                    a, sa, n0, n1, oP, oM, gx, gy
+                );
+            }
+            else if (forceOnSolid)
+            {
+                kernel::solidRun<A, StoreMacro, true, true, M>
+                (
+                    a, sa, n0, n1, oP, oM, gx, gy
+                );
+            }
+            else
+            {
+                kernel::solidRun<A, StoreMacro, true, false, M>
+                (
+                    a, sa, n0, n1, oP, oM, gx, gy
+                );
+            }
+        };
         kernel::SolidArgs sa;
         for (int k = rowSegment_[y]; k < rowSegment_[y + 1]; ++k)
         {
             const Segment& sg = segments_[k];
-            const std::size_t n0 = row0 + sg.x0;
-            const std::size_t n1 = row0 + sg.x1;
+            const std::size_t n0 = sg.x0 - 1;
+            const std::size_t n1 = sg.x1 - 1;
             if (sg.kind == 0)
             {
                 fluidRun(a, n0, n1);
             }
             else if (sg.kind == 1)
             {
-                sa.B = entryB_.data() + sg.entry0;
-                sa.usx = entryUsx_.data() + sg.entry0;
-                sa.usy = entryUsy_.data() + sg.entry0;
-                sa.fx = eFx + sg.entry0;
-                sa.fy = eFy + sg.entry0;
-                if (!force)
+                sa.B = laneB_.data() + sg.lane0;
+                sa.usx = laneUsx_.data() + sg.lane0;
+                sa.usy = laneUsy_.data() + sg.lane0;
+                sa.fx = laneFx_.data() + sg.lane0;
+                sa.fy = laneFy_.data() + sg.lane0;
+                if (solidsMoving_)
                 {
-                    kernel::solidRun<A, StoreMacro, false, false>
-                    (
-                        a, sa, n0, n1, oP, oM, gx, gy
-                    );
-                }
-                else if (forceOnSolid)
-                {
-                    kernel::solidRun<A, StoreMacro, true, true>
-                    (
-                        a, sa, n0, n1, oP, oM, gx, gy
-                    );
+                    packetRun(std::true_type{}, sa, n0, n1);
                 }
                 else
                 {
-                    kernel::solidRun<A, StoreMacro, true, false>
-                    (
-                        a, sa, n0, n1, oP, oM, gx, gy
-                    );
+                    packetRun(std::false_type{}, sa, n0, n1);
                 }
             }
             else
@@ -572,7 +674,7 @@ void Simulation::sweep(const C& coll)
                 {
                     double f[9], out[9];
                     kernel::load<A>(a, n, f, kernel::Seq{});
-                    collide(n, f, out);
+                    collide(base + n, f, out);
                     kernel::store<A>(a, n, out, kernel::Seq{});
                 }
             }
@@ -718,6 +820,15 @@ void Simulation::collideInPlace(const C& coll)
             pdf_.src(i)[n] = out[i];
         }
     }
+    // Where reduceForces looks for the packet cells' forces
+    for (std::size_t e = 0; e < entryLane_.size(); ++e)
+    {
+        if (entryLane_[e] >= 0)
+        {
+            laneFx_[entryLane_[e]] = entryFx_[e];
+            laneFy_[entryLane_[e]] = entryFy_[e];
+        }
+    }
 }
 
 
@@ -748,9 +859,12 @@ void Simulation::reduceForces() const
     {
         const SolidEntry& en = solids_.entries[e];
         Disk& d = disks_[en.body];
-        d.fx += entryFx_[e];
-        d.fy += entryFy_[e];
-        d.torque += en.rx * entryFy_[e] - en.ry * entryFx_[e];
+        const int l = entryLane_[e];
+        const double fx = l >= 0 ? laneFx_[l] : entryFx_[e];
+        const double fy = l >= 0 ? laneFy_[l] : entryFy_[e];
+        d.fx += fx;
+        d.fy += fy;
+        d.torque += en.rx * fy - en.ry * fx;
     }
 }
 

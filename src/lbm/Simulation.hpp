@@ -5,9 +5,10 @@
     One step = fused stream + collide (step()), equal to stream()
     followed by collide() (kept separate for tests) to round-off: the fused
     sweep runs the vectorised kernels of streaming/FluidKernel.hpp over
-    runs of fluid cells and of cells covered by one disk, and the generic
-    per-node path (reference Bgk/Trt::relax) on the domain edges and in
-    cells shared by two disks.
+    runs of fluid cells and "packets" of cells covered by at most one disk
+    (B = 0 on the fluid ones: whole vectors, see buildSegments), and the
+    generic per-node path (reference Bgk/Trt::relax) on the domain edges
+    and in cells shared by two disks.
 
     Two memory patterns (LatticeSetup::kernel), same arithmetic, same
     results (tests/lbm/TestKernels):
@@ -144,17 +145,23 @@ private:
     std::vector<double> entryFx_;  // force on the disk from each entry
     std::vector<double> entryFy_;
     std::vector<double> rho_, ux_, uy_;
-    //- Runs of interior cells (x = 1 .. nx-2) of one kind in a row
+    //- Runs of interior cells (x = 1 .. nx-2) of a row, one kernel each
     struct Segment
     {
         int x0, x1;         // [x0, x1)
-        int kind;           // 0 fluid, 1 covered by one disk, 2 shared
-        int entry0;         // first solid entry of a kind-1 run
+        int kind;           // 0 fluid, 1 packet, 2 shared cells (generic)
+        int lane0;          // first lane of a packet
     };
     std::vector<Segment> segments_;
     std::vector<int> rowSegment_;   // first segment of each row
-    //- Solid velocity of each entry, refreshed from the disks every step
-    std::vector<double> entryUsx_, entryUsy_;
+    //- Lanes of the packets (see buildSegments): B (0 on fluid lanes),
+    //  solid velocity (refreshed from the disks every step) and force
+    std::vector<double> laneB_, laneUsx_, laneUsy_, laneFx_, laneFy_;
+    //- Packet lane of each entry (-1: the generic path, entryFx_)
+    std::vector<int> entryLane_;
+    //- Some solid velocity is non-zero: the packets take the moving-solid
+    //  kernel (at rest, its U_s terms are left out at compile time)
+    bool solidsMoving_ = false;
 
     void buildSegments();
     void updateSolidVelocities();

@@ -11,7 +11,10 @@
         disks sharing cells, a disk across the periodic edge, fluid and
         mixture force weighting, pressure ends.
     Also: reading the state (which brings the AA lattice to its natural
-    layout) does not change the run, bitwise.
+    layout) does not change the run, bitwise; and the fused sweep, whose
+    IMB kernel runs on packets of whole vectors (fluid lanes with B = 0,
+    several disks, short fluid gaps), equals the generic per-node path of
+    stream() + collide() to round-off, forces and torques included.
 \*---------------------------------------------------------------------------*/
 #include "Simulation.hpp"
 #include "TestSupport.hpp"
@@ -33,9 +36,40 @@ struct Difference
     double force = 0.0;
 };
 
+//- Largest differences of populations, macros (withMacros) and disk
+//  forces and torques of two runs; forces relative to the largest force
+Difference difference(const Simulation& a, const Simulation& b,
+                      bool withMacros)
+{
+    Difference d;
+    for (int i = 0; i < 9; ++i)
+    {
+        for (std::size_t n = 0; n < a.grid().size(); ++n)
+        {
+            d.pdf = std::max(d.pdf, std::abs(a.pdf()(i, n) - b.pdf()(i, n)));
+        }
+    }
+    for (std::size_t n = 0; withMacros && n < a.grid().size(); ++n)
+    {
+        d.macro = std::max({d.macro, std::abs(a.rho()[n] - b.rho()[n]),
+            std::abs(a.ux()[n] - b.ux()[n]),
+            std::abs(a.uy()[n] - b.uy()[n])});
+    }
+    double fMax = 0.0;
+    for (std::size_t k = 0; k < a.disks().size(); ++k)
+    {
+        const Disk& da = a.disks()[k];
+        const Disk& db = b.disks()[k];
+        fMax = std::max({fMax, std::abs(db.fx), std::abs(db.fy)});
+        d.force = std::max({d.force, std::abs(da.fx - db.fx),
+            std::abs(da.fy - db.fy), std::abs(da.torque - db.torque) / db.r});
+    }
+    if (fMax > 0.0) { d.force /= fMax; }
+    return d;
+}
+
 //- Run the same setup with both kernels for `steps` steps (macros stored
-//  on the last one) and return the largest differences; forces relative
-//  to the largest force
+//  on the last one) and return the largest differences
 Difference compareKernels(LatticeSetup s, const std::vector<Disk>& disks,
                           int steps)
 {
@@ -50,36 +84,9 @@ Difference compareKernels(LatticeSetup s, const std::vector<Disk>& disks,
         aa.step(t == steps - 1);
         pull.step(t == steps - 1);
     }
-    Difference d;
-    for (int i = 0; i < 9; ++i)
-    {
-        for (std::size_t n = 0; n < aa.grid().size(); ++n)
-        {
-            d.pdf = std::max(d.pdf, std::abs(aa.pdf()(i, n)
-                - pull.pdf()(i, n)));
-        }
-    }
-    for (std::size_t n = 0; n < aa.grid().size(); ++n)
-    {
-        d.macro = std::max({d.macro, std::abs(aa.rho()[n] - pull.rho()[n]),
-            std::abs(aa.ux()[n] - pull.ux()[n]),
-            std::abs(aa.uy()[n] - pull.uy()[n])});
-    }
-    double fMax = 0.0;
-    for (std::size_t k = 0; k < disks.size(); ++k)
-    {
-        const Disk& a = aa.disks()[k];
-        const Disk& b = pull.disks()[k];
-        fMax = std::max({fMax, std::abs(b.fx), std::abs(b.fy)});
-        d.force = std::max({d.force, std::abs(a.fx - b.fx),
-            std::abs(a.fy - b.fy), std::abs(a.torque - b.torque) / b.r});
-    }
-    if (fMax > 0.0) { d.force /= fMax; }
-    return d;
+    return difference(aa, pull, true);
 }
 
-//- Populations are O(0.01 .. 0.5): 1e-14 is a few rounding errors of
-//  the accumulated updates; in practice the kernels agree bitwise
 void expectRoundOff(const Difference& d)
 {
     EXPECT_LE(d.pdf, 1e-14);
@@ -131,6 +138,19 @@ std::vector<Disk> packing()
     return d;
 }
 
+//- The packing's lattice: pressure ends, periodic y, TRT
+LatticeSetup packingChannel()
+{
+    LatticeSetup s;
+    s.grid = Grid{80, 32};
+    s.bc.x = BoundaryX::pressure;
+    s.bc.rhoIn = 1.003;
+    s.bc.rhoOut = 0.997;
+    s.collision = "TRT";
+    s.tau = 0.65;
+    return s;
+}
+
 } // namespace
 
 TEST(Kernels, aaEqualsPullPeriodicBox)
@@ -157,13 +177,7 @@ TEST(Kernels, aaEqualsPullPoiseuilleChannel)
 
 TEST(Kernels, aaEqualsPullImbPacking)
 {
-    LatticeSetup s;
-    s.grid = Grid{80, 32};
-    s.bc.x = BoundaryX::pressure;
-    s.bc.rhoIn = 1.003;
-    s.bc.rhoOut = 0.997;
-    s.collision = "TRT";
-    s.tau = 0.65;
+    LatticeSetup s = packingChannel();
     expectRoundOff(compareKernels(s, packing(), 33));
     expectRoundOff(compareKernels(s, packing(), 34));
     // Periodic in x, body force on the mixture, BGK
@@ -182,6 +196,62 @@ TEST(Kernels, aaEqualsPullImbPacking)
     d.pop_back();
     d[2].y = 8.0;
     expectRoundOff(compareKernels(s, d, 35));
+}
+
+namespace
+{
+
+//- Largest differences between the fused sweep and stream() + collide()
+Difference compareWithGenericPath(const LatticeSetup& s,
+                                  const std::vector<Disk>& disks, int steps)
+{
+    Simulation fused(s, disks);
+    Simulation generic(s, disks);
+    lbmTest::perturbedState(fused);
+    lbmTest::perturbedState(generic);
+    for (int t = 0; t < steps; ++t)
+    {
+        fused.step();
+        generic.stream();
+        generic.collide();
+    }
+    return difference(fused, generic, false);
+}
+
+void expectGenericRoundOff(const Difference& d)
+{
+    EXPECT_LE(d.pdf, 1e-14);
+    EXPECT_LE(d.force, 1e-12);
+}
+
+} // namespace
+
+TEST(Kernels, packetsEqualGenericPath)
+{
+    LatticeSetup s = packingChannel();
+    // Fixed disks only (the at-rest kernel), then moving and rotating ones;
+    // disks 4 and 5 leave a fluid gap of 3 cells, swallowed by a packet
+    std::vector<Disk> d = packing();
+    Disk e;
+    e.x = 8.5; e.y = 24.0; e.r = 4.0;
+    d.push_back(e);
+    e.x = 19.5;
+    d.push_back(e);
+    std::vector<Disk> fixed = d;
+    for (Disk& k : fixed) { k.vx = k.vy = k.omega = 0.0; }
+    expectGenericRoundOff(compareWithGenericPath(s, fixed, 30));
+    expectGenericRoundOff(compareWithGenericPath(s, d, 30));
+    // Body force on the fluid, BGK, walls in y with a disk in the wall row
+    // (generic nodes there)
+    s.bc.x = BoundaryX::periodic;
+    s.bc.y = BoundaryY::wall;
+    s.gx = 1e-5;
+    s.collision = "BGK";
+    d[2].y = 7.4;
+    expectGenericRoundOff(compareWithGenericPath(s, d, 30));
+    // Force on the mixture
+    s.forceWeighting = ForceWeighting::mixture;
+    expectGenericRoundOff(compareWithGenericPath(s, d, 30));
 }
 
 TEST(Kernels, readingTheStateDoesNotChangeTheRun)

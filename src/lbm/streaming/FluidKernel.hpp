@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
     FluidKernel.hpp -- the vectorisable stream-collide kernels of the hot
-    loop: runs of pure-fluid interior nodes of one row, and runs of nodes
-    covered by a single disk (IMB).
+    loop: runs of pure-fluid interior nodes of one row, and packets of
+    nodes each covered by at most one disk (IMB; B = 0 on fluid lanes).
 
     Same physics as Bgk::relax / Trt::relax with wColl = 1 and F = g
     (checked against them by the fused == split test), but written as
@@ -25,7 +25,8 @@
     other node touches them, so the sweep is in place with any order and
     any number of threads.  off_i = c_ix + nx c_iy (all sources inside the
     lattice: interior rows of a periodic-y lattice are handled by the
-    caller through per-row offsets).
+    caller through per-row offsets, folded into the row's pointers by
+    rowArgs).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -80,52 +81,81 @@ using Pairs = std::index_sequence<1, 2, 5, 6>;
 //- Memory pattern of a sweep (see the header)
 enum class Access { pull, aaNonlocal, aaLocal };
 
-//- Pointers and offsets of one row sweep
+//- Pointers of one row sweep, at the run's first node k = 0: per-row
+//  pointers, so that a run's loop sets up nine (AA) or eighteen (pull)
+//  bases and no offsets (the set-up was ~50 cycles a run, a row has ~15)
 struct RowArgs
 {
-    //- Planes read (pull: source lattice; AA: the one lattice)
-    const double* s[9];
-    //- Planes written (pull: destination lattice; AA: same as s)
-    double* d[9];
-    //- Source offset of direction i relative to the destination index
-    std::ptrdiff_t off[9];
+    //- pull: ld_i[k] = f*_i of the source node of k (s_i[n - off_i])
+    const double* ld[9];
+    //- pull: d_i at node k;  aaNonlocal: the slot s_i[n - off_i] of link i
+    //  of node k, read and written;  aaLocal: slot (i, k), read as f_-i
+    double* st[9];
     double* rho;
     double* ux;
     double* uy;
 };
+
+//- RowArgs from node n on, with the source offsets off_i of the nodes
+//  (every source in the lattice, so every pointer is inside its plane)
+template<Access A>
+inline RowArgs rowArgs
+(
+    double* const (&src)[9], double* const (&dst)[9], std::size_t n,
+    const std::ptrdiff_t (&off)[9], double* rho, double* ux, double* uy
+)
+{
+    RowArgs a;
+    for (int i = 0; i < 9; ++i)
+    {
+        const std::ptrdiff_t source = static_cast<std::ptrdiff_t>(n) - off[i];
+        a.ld[i] = src[i] + source;
+        a.st[i] = A == Access::pull ? dst[i] + n
+                : A == Access::aaNonlocal ? src[i] + source
+                : src[i] + n;
+    }
+    a.rho = rho + n;
+    a.ux = ux + n;
+    a.uy = uy + n;
+    return a;
+}
 
 using Seq = std::make_index_sequence<9>;
 
 template<Access A, std::size_t... I>
 [[gnu::always_inline]] inline void load
 (
-    const RowArgs& a, std::size_t n, double (&f)[9], std::index_sequence<I...>
+    const RowArgs& a, std::size_t k, double (&f)[9], std::index_sequence<I...>
 )
 {
     if constexpr (A == Access::aaLocal)
     {
-        ((f[I] = a.s[Dir<I>::opp][n]), ...);
+        ((f[I] = a.st[Dir<I>::opp][k]), ...);
+    }
+    else if constexpr (A == Access::aaNonlocal)
+    {
+        ((f[I] = a.st[I][k]), ...);
     }
     else
     {
-        ((f[I] = a.s[I][n - a.off[I]]), ...);
+        ((f[I] = a.ld[I][k]), ...);
     }
 }
 
 template<Access A, std::size_t... I>
 [[gnu::always_inline]] inline void store
 (
-    const RowArgs& a, std::size_t n, const double (&out)[9],
+    const RowArgs& a, std::size_t k, const double (&out)[9],
     std::index_sequence<I...>
 )
 {
     if constexpr (A == Access::aaNonlocal)
     {
-        ((a.d[I][n - a.off[I]] = out[Dir<I>::opp]), ...);
+        ((a.st[I][k] = out[Dir<I>::opp]), ...);
     }
     else
     {
-        ((a.d[I][n] = out[I]), ...);
+        ((a.st[I][k] = out[I]), ...);
     }
 }
 
@@ -289,7 +319,7 @@ inline __mmask8 laneMask(std::size_t left)
 template<Access A, std::size_t... I>
 [[gnu::always_inline]] inline void loadV
 (
-    const RowArgs& a, std::size_t n, __mmask8 m, Vec (&f)[9],
+    const RowArgs& a, std::size_t k, __mmask8 m, Vec (&f)[9],
     std::index_sequence<I...>
 )
 {
@@ -297,31 +327,34 @@ template<Access A, std::size_t... I>
     const __m512d fill = _mm512_set1_pd(0.1);
     if constexpr (A == Access::aaLocal)
     {
-        ((f[I] = Vec(_mm512_mask_loadu_pd(fill, m, a.s[Dir<I>::opp] + n))),
+        ((f[I] = Vec(_mm512_mask_loadu_pd(fill, m, a.st[Dir<I>::opp] + k))),
          ...);
+    }
+    else if constexpr (A == Access::aaNonlocal)
+    {
+        ((f[I] = Vec(_mm512_mask_loadu_pd(fill, m, a.st[I] + k))), ...);
     }
     else
     {
-        ((f[I] = Vec(_mm512_mask_loadu_pd(fill, m,
-             a.s[I] + (n - a.off[I])))), ...);
+        ((f[I] = Vec(_mm512_mask_loadu_pd(fill, m, a.ld[I] + k))), ...);
     }
 }
 
 template<Access A, std::size_t... I>
 [[gnu::always_inline]] inline void storeV
 (
-    const RowArgs& a, std::size_t n, __mmask8 m, const Vec (&out)[9],
+    const RowArgs& a, std::size_t k, __mmask8 m, const Vec (&out)[9],
     std::index_sequence<I...>
 )
 {
     if constexpr (A == Access::aaNonlocal)
     {
-        (_mm512_mask_storeu_pd(a.d[I] + (n - a.off[I]), m,
-             __m512d(out[Dir<I>::opp])), ...);
+        (_mm512_mask_storeu_pd(a.st[I] + k, m, __m512d(out[Dir<I>::opp])),
+         ...);
     }
     else
     {
-        (_mm512_mask_storeu_pd(a.d[I] + n, m, __m512d(out[I])), ...);
+        (_mm512_mask_storeu_pd(a.st[I] + k, m, __m512d(out[I])), ...);
     }
 }
 
@@ -413,61 +446,87 @@ inline void trtRun(const RowArgs& a, std::size_t n0, std::size_t n1,
     );
 }
 
-//- Per-node data of a run of cells covered by a single disk
+//- Per-lane data of a packet: a run of cells of one row, each covered by
+//  at most one disk (B = 0 on its fluid lanes)
 struct SolidArgs
 {
-    //- Weight B of Eq. 15 of each node of the run
+    //- Weight B of Eq. 15 of each lane
     const double* B;
-    //- Solid velocity at each node of the run (v + omega x r)
+    //- Solid velocity at each lane (v + omega x r); read only when moving
     const double* usx;
     const double* usy;
-    //- Force on the disk from each node (written)
+    //- Force on the disk from each lane (written)
     double* fx;
     double* fy;
 };
 
-//- Solid term B Omega^S of Eq. 16 for the pair (i, -i), added to out:
-//    B (f_-+i - f_+-i + feq_+-i(rho, U_s) - feq_-+i(rho, u))
-//      = B (+-d + Se +- So),  d = f_-i - f_i,
-//    Se = w rho (4.5 cv^2 - 1.5 vv - 4.5 cu^2 + 1.5 uu), So = w rho 3 (cv + cu)
-template<int I, class T>
+//- TRT and solid update of the pair (i, -i) of a node of weight B, Eq. 14
+//  and 16 in even/odd parts:
+//    f*_+-i = f_+-i + E +- O,
+//    E = -a (f+ - feq+(u)) + B (feq+(U_s) - feq+(u)),
+//    O = -b (f- - feq-(u)) + q,  q = B (feq-(U_s) + feq-(u) - 2 f-),
+//  a, b = (1 - B) x the TRT rates; q is the odd part of B Omega^S_i, so the
+//  force on the disk is -2 sum over pairs of c_i q (Eq. 17).  With B = 0
+//  this is trtPair.  Moving false: U_s = 0, feq+(U_s) = w rho, feq- = 0
+template<bool Force, bool Moving, int I, class T>
 [[gnu::always_inline]] inline void solidPair
 (
     const T (&f)[9], T (&out)[9], T rho, T ux, T uy, T uu, T vx, T vy, T vv,
-    T B
+    T uF, T a, T b, T sP, T sM, T gx, T gy, T B, T& qx, T& qy
 )
 {
     constexpr int o = Dir<I>::opp;
     const T cu = cdot<I>(ux, uy);
-    const T cv = cdot<I>(vx, vy);
     const T wr = Dir<I>::w * rho;
-    const T Se = wr * (4.5 * cv * cv - vv - 4.5 * cu * cu + uu);
-    const T So = wr * 3.0 * (cv + cu);
-    const T d = f[o] - f[I];
-    out[I] += B * (d + Se + So);
-    out[o] += B * (Se - So - d);
+    const T fm = 0.5 * (f[I] - f[o]);
+    const T eqP = wr * (1.0 + 4.5 * cu * cu - uu);
+    const T nM = fm - wr * 3.0 * cu;
+    T sEqP = wr;
+    T q = -(nM + fm);
+    if constexpr (Moving)
+    {
+        const T cv = cdot<I>(vx, vy);
+        sEqP = wr * (1.0 + 4.5 * cv * cv - vv);
+        q += wr * 3.0 * cv;
+    }
+    q = B * q;
+    T E = B * (sEqP - eqP) - a * (0.5 * (f[I] + f[o]) - eqP);
+    T O = q - b * nM;
+    if constexpr (Force)
+    {
+        const T cg = cdot<I>(gx, gy);
+        E += sP * (Dir<I>::w * (9.0 * cu * cg - uF));
+        O += sM * (Dir<I>::w * 3.0 * cg);
+    }
+    out[I] = f[I] + E + O;
+    out[o] = f[o] + E - O;
+    qx += cmul<Dir<I>::ix>(q);
+    qy += cmul<Dir<I>::iy>(q);
 }
 
-template<class T, std::size_t... I>
+template<bool Force, bool Moving, class T, std::size_t... I>
 [[gnu::always_inline]] inline void solidPairs
 (
     const T (&f)[9], T (&out)[9], T rho, T ux, T uy, T uu, T vx, T vy, T vv,
-    T B, std::index_sequence<I...>
+    T uF, T a, T b, T sP, T sM, T gx, T gy, T B, T& qx, T& qy,
+    std::index_sequence<I...>
 )
 {
-    (solidPair<I>(f, out, rho, ux, uy, uu, vx, vy, vv, B), ...);
+    (solidPair<Force, Moving, I>(f, out, rho, ux, uy, uu, vx, vy, vv, uF, a,
+                                 b, sP, sM, gx, gy, B, qx, qy), ...);
 }
 
-//- Node covered by one disk, Eq. 14 and 16 (same physics as collideNode
-//  in Simulation.cpp, which handles cells shared by several disks):
+//- Node of weight B covered by at most one disk, Eq. 14 and 16 (same
+//  physics as collideNode in Simulation.cpp, which handles cells shared by
+//  several disks):
 //    F = wF g (wF = 1 - B, or 1 with the force on the mixture),
 //    u = (j + F/2)/rho,
 //    f*_i = f_i + (1 - B) Omega_i^TRT(rho, u) + F_i^Guo(F, u)
 //           + B (f_-i - f_i + feq_i(rho, U_s) - feq_-i(rho, u)),
 //  TRT rates scaled by 1 - B and Guo prefactors following them; BGK is
-//  oP = oM.  The force on the disk is minus the momentum the solid term
-//  gives the fluid, sum c f* - j - F.
-template<bool Force, bool ForceOnSolid, class T, std::size_t... I>
+//  oP = oM.  Force on the disk: -B sum_i Omega^S_i c_i (Eq. 17).
+template<bool Force, bool ForceOnSolid, bool Moving, class T,
+         std::size_t... I>
 [[gnu::always_inline]] inline void solidCollide
 (
     const T (&f)[9], T (&out)[9], T& rho, T& ux, T& uy, T& fxDisk,
@@ -479,33 +538,28 @@ template<bool Force, bool ForceOnSolid, class T, std::size_t... I>
     const T wF = ForceOnSolid ? T{} + 1.0 : 1.0 - B;
     const T gx = wF * gx0;
     const T gy = wF * gy0;
-    const T oP = (1.0 - B) * oP0;
-    const T oM = (1.0 - B) * oM0;
+    const T a = (1.0 - B) * oP0;
+    const T b = (1.0 - B) * oM0;
     T jx, jy;
     nodeMoments<Force>(f, rho, jx, jy, ux, uy, gx, gy, std::index_sequence<I...>{});
     const T uu = 1.5 * (ux * ux + uy * uy);
-    const T uF = Force ? 3.0 * (ux * gx + uy * gy) : uu;  // unused if !Force
-    const T sP = 1.0 - 0.5 * oP;
-    const T sM = 1.0 - 0.5 * oM;
+    // Unused unless Force / Moving: dropped by the compiler
+    const T uF = 3.0 * (ux * gx + uy * gy);
+    const T sP = 1.0 - 0.5 * a;
+    const T sM = 1.0 - 0.5 * b;
     const T vv = 1.5 * (vx * vx + vy * vy);
-    trtPairs<Force>(f, out, rho, ux, uy, uu, uF, oP, oM, sP, sM, gx, gy,
-                    Pairs{});
-    solidPairs(f, out, rho, ux, uy, uu, vx, vy, vv, B, Pairs{});
-    T mx = (cmul<Dir<I>::ix>(out[I]) + ...) - jx;
-    T my = (cmul<Dir<I>::iy>(out[I]) + ...) - jy;
-    if constexpr (Force)
-    {
-        mx -= gx;
-        my -= gy;
-    }
+    T qx = -T{};
+    T qy = -T{};
+    solidPairs<Force, Moving>(f, out, rho, ux, uy, uu, vx, vy, vv, uF, a, b,
+                              sP, sM, gx, gy, B, qx, qy, Pairs{});
     closeMass(rho, out);
-    fxDisk = -mx;
-    fyDisk = -my;
+    fxDisk = -2.0 * qx;
+    fyDisk = -2.0 * qy;
 }
 
-//- Sweep nodes [n0, n1) of a row covered by one disk; k = n - n0 indexes
-//  the run's solid data
-template<Access A, bool StoreMacro, bool Force, bool ForceOnSolid>
+//- Sweep the packet [n0, n1) of a row; k = n - n0 indexes its lane data
+template<Access A, bool StoreMacro, bool Force, bool ForceOnSolid,
+         bool Moving>
 [[gnu::always_inline]]
 inline void solidRun(const RowArgs& a, const SolidArgs& sa, std::size_t n0,
                      std::size_t n1, double oP, double oM, double gx,
@@ -514,7 +568,8 @@ inline void solidRun(const RowArgs& a, const SolidArgs& sa, std::size_t n0,
     const RowArgs la = a;
     const SolidArgs lsa = sa;
     // Whole vectors by the compiler's own loop; the remainder (< 8
-    // nodes) as one masked vector
+    // nodes, only where a packet meets a shared cell or the row's end) as
+    // one masked vector
     std::size_t nEnd = n1;
 #ifdef LBM_KERNEL_MASKED_VECTORS
     nEnd = n0 + (n1 - n0) / 8 * 8;
@@ -525,10 +580,11 @@ inline void solidRun(const RowArgs& a, const SolidArgs& sa, std::size_t n0,
         const std::size_t k = n - n0;
         double f[9], out[9], rho, ux, uy;
         load<A>(la, n, f, Seq{});
-        solidCollide<Force, ForceOnSolid>
+        solidCollide<Force, ForceOnSolid, Moving>
         (
-            f, out, rho, ux, uy, lsa.fx[k], lsa.fy[k], lsa.B[k], lsa.usx[k],
-            lsa.usy[k], oP, oM, gx, gy, Seq{}
+            f, out, rho, ux, uy, lsa.fx[k], lsa.fy[k], lsa.B[k],
+            Moving ? lsa.usx[k] : 0.0, Moving ? lsa.usy[k] : 0.0, oP, oM, gx,
+            gy, Seq{}
         );
         store<A>(la, n, out, Seq{});
         storeMacro<StoreMacro>(la, n, rho, ux, uy);
@@ -540,13 +596,15 @@ inline void solidRun(const RowArgs& a, const SolidArgs& sa, std::size_t n0,
         const std::size_t k = n - n0;
         const __mmask8 m = laneMask(n1 - n);
         Vec f[9], out[9], rho, ux, uy, fx, fy;
+        const Vec zero = Vec{} + 0.0;
         loadV<A>(la, n, m, f, Seq{});
-        solidCollide<Force, ForceOnSolid>
+        solidCollide<Force, ForceOnSolid, Moving>
         (
             f, out, rho, ux, uy, fx, fy,
             Vec(_mm512_maskz_loadu_pd(m, lsa.B + k)),
-            Vec(_mm512_maskz_loadu_pd(m, lsa.usx + k)),
-            Vec(_mm512_maskz_loadu_pd(m, lsa.usy + k)), oP, oM, gx, gy, Seq{}
+            Moving ? Vec(_mm512_maskz_loadu_pd(m, lsa.usx + k)) : zero,
+            Moving ? Vec(_mm512_maskz_loadu_pd(m, lsa.usy + k)) : zero,
+            oP, oM, gx, gy, Seq{}
         );
         storeV<A>(la, n, m, out, Seq{});
         _mm512_mask_storeu_pd(lsa.fx + k, m, __m512d(fx));
