@@ -352,7 +352,12 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
     auto tLast = std::chrono::steady_clock::now();
     long stepsLast = restartStep;   // rates count this run's steps only
     double mlups = 0.0;
-    const int xOut = s.grid.nx - 1;
+    // Outlet flux at the last interior column: the Zou-He node's own
+    // momentum is not the flux leaving when a wake crosses the outlet (the
+    // closure imposes rho and u_y = 0 there; measured 4-17 % below the
+    // inlet flux, time-averaged, in the fastest Table 1 samples)
+    const bool pressureX = s.bc.x == BoundaryX::pressure;
+    const int xOut = pressureX ? s.grid.nx - 2 : s.grid.nx - 1;
     bool machWarned = false;
 
     while (sim.stepCount() < c.maxSteps)

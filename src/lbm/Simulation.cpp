@@ -646,6 +646,7 @@ void Simulation::sweep(const C& coll)
         for (int k = rowSegment_[y]; k < rowSegment_[y + 1]; ++k)
         {
             const Segment& sg = segments_[k];
+            // Kernel indices (node k is x = k + 1)
             const std::size_t n0 = sg.x0 - 1;
             const std::size_t n1 = sg.x1 - 1;
             if (sg.kind == 0)

@@ -373,8 +373,9 @@ template<bool StoreMacro>
 }
 #endif
 
-//- Sweep nodes [n0, n1) of a row of fluid nodes; collide(f, out, rho, ux,
-//  uy) is a generic lambda, called with double and with Vec
+//- Sweep nodes [n0, n1) of a row of fluid nodes (indices here and below
+//  count from the RowArgs' first node); collide(f, out, rho, ux, uy) is a
+//  generic lambda, called with double and with Vec
 template<Access A, bool StoreMacro, class Collide>
 [[gnu::always_inline]]
 inline void fluidRun(const RowArgs& a, std::size_t n0, std::size_t n1,
