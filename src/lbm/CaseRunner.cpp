@@ -352,12 +352,13 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
     auto tLast = std::chrono::steady_clock::now();
     long stepsLast = restartStep;   // rates count this run's steps only
     double mlups = 0.0;
-    // Outlet flux at the last interior column: the Zou-He node's own
-    // momentum is not the flux leaving when a wake crosses the outlet (the
-    // closure imposes rho and u_y = 0 there; measured 4-17 % below the
-    // inlet flux, time-averaged, in the fastest Table 1 samples)
-    const bool pressureX = s.bc.x == BoundaryX::pressure;
-    const int xOut = pressureX ? s.grid.nx - 2 : s.grid.nx - 1;
+    // Outlet: the exact flux into the last column (Simulation::linkFlux).
+    // A node's own momentum is not the flux where a wake crosses: at the
+    // Zou-He outlet node it was up to 29 % below the inlet flux, time-
+    // averaged, in the Table 1 runs, and at the last interior column -2
+    // to +7 %.  The inlet stays the seed's node average: the flow entering
+    // is smooth (the two agreed to 5e-8 in a test packing)
+    const int xOut = s.grid.nx - 2;
     bool machWarned = false;
 
     while (sim.stepCount() < c.maxSteps)
@@ -371,7 +372,7 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
         Fx = units.forceToPhysical(fxl);
         Fy = units.forceToPhysical(fyl);
         uIn = units.velocityToPhysical(columnVelocity(sim, 0));
-        uOut = units.velocityToPhysical(columnVelocity(sim, xOut));
+        uOut = units.velocityToPhysical(sim.linkFlux(xOut));
 
         const long badCell = firstNonFiniteCell(sim);
         const bool finite = std::isfinite(Fx) && std::isfinite(Fy)

@@ -31,9 +31,10 @@
     Velocities: inletVelocity is the mass flux through the first node
     column over rho H (the seed's "average horizontal inlet velocity" at
     the reference density; superficial since that column is pure fluid),
-    outletVelocity the same at the last interior column (x = nx - 2 with
-    pressure ends: the Zou-He node's momentum is not the flux leaving when
-    a wake crosses the outlet), meanVelocity = total x
+    outletVelocity the exact mass flux into the last column over rho H
+    (Simulation::linkFlux: equal to the inlet's at steady state; a node's
+    own momentum is not the flux where a wake crosses), meanVelocity =
+    total x
     momentum / (rho L H).  Reynolds
     numbers use the mean particle diameter d: superficial U d / nu and
     interstitial (U / porosity) d / nu.

@@ -949,6 +949,46 @@ double Simulation::columnFlux(int x) const
 }
 
 
+double Simulation::linkFlux(int x) const
+{
+    const Grid& g = grid_;
+    // Population f*_i of the source that streams into node n along an
+    // interior link: in the natural layout at the source, in the swapped
+    // one already in slot (-i, n) (see FluidKernel.hpp)
+    auto arriving = [&](int i, std::size_t n, int sx, int sy)
+    {
+        return swapped_ ? pdf_.src(D2Q9::opposite(i))[n]
+                        : pdf_.src(i)[g.index(sx, sy)];
+    };
+    double q = 0.0;
+    for (int y = 0; y < g.ny; ++y)
+    {
+        for (int i = 1; i < D2Q9::Q; ++i)
+        {
+            // Right-movers into column x + 1 from x, left-movers into x
+            // from x + 1 (links bounced at a wall do not cross)
+            const int cx = D2Q9::cx(i);
+            if (cx == 0)
+            {
+                continue;
+            }
+            const int xd = cx > 0 ? x + 1 : x;
+            int sx, sy;
+            if
+            (
+                linkSource(xd, y, i, g.nx, g.ny, setup_.bc, sx, sy)
+             == LinkKind::interior
+             && sx == xd - cx
+            )
+            {
+                q += cx * arriving(i, g.index(xd, y), sx, sy);
+            }
+        }
+    }
+    return q / g.ny;
+}
+
+
 namespace
 {
 

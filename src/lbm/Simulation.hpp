@@ -242,6 +242,13 @@ public:
     //- Mean x velocity through the column x (uses stored macros)
     double columnFlux(int x) const;
 
+    //- Mass per step and node row crossing from column x to x + 1 in the
+    //  next streaming (0 <= x < nx - 1): the exact discrete flux, which at
+    //  steady state is the same through every plane (a node's own
+    //  momentum, columnFlux, differs from it by gradients of the
+    //  non-equilibrium populations: percent-level in a wake)
+    double linkFlux(int x) const;
+
     //- Reset the populations to equilibrium (rho, u) everywhere
     void initialise(double rho, double ux, double uy);
 

@@ -15,6 +15,8 @@
     IMB kernel runs on packets of whole vectors (fluid lanes with B = 0,
     several disks, short fluid gaps), equals the generic per-node path of
     stream() + collide() to round-off, forces and torques included.
+    linkFlux, read in either AA layout, is the mass that crosses a plane in
+    one step (the interior's mass balance closes to round-off).
 \*---------------------------------------------------------------------------*/
 #include "Simulation.hpp"
 #include "TestSupport.hpp"
@@ -252,6 +254,53 @@ TEST(Kernels, packetsEqualGenericPath)
     // Force on the mixture
     s.forceWeighting = ForceWeighting::mixture;
     expectGenericRoundOff(compareWithGenericPath(s, d, 30));
+}
+
+TEST(Kernels, linkFluxIsTheMassCrossingAPlane)
+{
+    for (Kernel k : {Kernel::AA, Kernel::pull})
+    {
+        for (BoundaryY by : {BoundaryY::periodic, BoundaryY::wall})
+        {
+            LatticeSetup s = packingChannel();
+            s.kernel = k;
+            s.bc.y = by;
+            Simulation sim(s, packing());
+            lbmTest::perturbedState(sim);
+            const Grid& g = sim.grid();
+            // Mass of the columns 1 .. nx-2, between the two planes (long
+            // double: a double sum of 2e4 terms rounds at ~1e-14 of it)
+            auto interiorMass = [&]()
+            {
+                long double m = 0.0;
+                for (int i = 0; i < 9; ++i)
+                {
+                    for (int y = 0; y < g.ny; ++y)
+                    {
+                        for (int x = 1; x < g.nx - 1; ++x)
+                        {
+                            m += sim.pdf()(i, g.index(x, y));
+                        }
+                    }
+                }
+                return static_cast<double>(m);
+            };
+            for (int t = 0; t < 7; ++t)
+            {
+                sim.step();
+                // In the layout the step left (AA: swapped after odd steps)
+                const double in = sim.linkFlux(0);
+                const double out = sim.linkFlux(g.nx - 2);
+                const double m0 = interiorMass();
+                EXPECT_EQ(in, sim.linkFlux(0));  // natural layout now
+                sim.step();
+                const double dm = interiorMass() - m0;
+                EXPECT_NEAR(dm, g.ny * (in - out), 1e-15 * m0)
+                    << "step " << t;
+                EXPECT_GT(g.ny * std::abs(in - out), 1e6 * 1e-15 * m0);
+            }
+        }
+    }
 }
 
 TEST(Kernels, readingTheStateDoesNotChangeTheRun)
