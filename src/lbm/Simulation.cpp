@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace lbm
 {
@@ -952,6 +953,15 @@ double Simulation::columnFlux(int x) const
 double Simulation::linkFlux(int x) const
 {
     const Grid& g = grid_;
+    if (x < 0 || x >= g.nx - 1)
+    {
+        throw std::out_of_range
+        (
+            "linkFlux: plane after column " + std::to_string(x)
+          + " is outside the lattice (valid: 0 .. " + std::to_string(g.nx - 2)
+          + ")"
+        );
+    }
     // Population f*_i of the source that streams into node n along an
     // interior link: in the natural layout at the source, in the swapped
     // one already in slot (-i, n) (see FluidKernel.hpp)

@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 using namespace lbm;
 
@@ -299,6 +300,8 @@ TEST(Kernels, linkFluxIsTheMassCrossingAPlane)
                     << "step " << t;
                 EXPECT_GT(g.ny * std::abs(in - out), 1e6 * 1e-15 * m0);
             }
+            EXPECT_THROW(sim.linkFlux(g.nx - 1), std::out_of_range);
+            EXPECT_THROW(sim.linkFlux(-1), std::out_of_range);
         }
     }
 }
