@@ -354,7 +354,7 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
     double mlups = 0.0;
     // Outlet: the exact flux into the last column (Simulation::linkFlux).
     // A node's own momentum is not the flux where a wake crosses: at the
-    // Zou-He outlet node it was up to 29 % below the inlet flux, time-
+    // Zou-He outlet node it was up to 40 % below the inlet flux, time-
     // averaged, in the Table 1 runs, and at the last interior column -2
     // to +7 %.  The inlet stays the seed's node average: the flow entering
     // is smooth (the two agreed to 5e-8 in a test packing)
