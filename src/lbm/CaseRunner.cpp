@@ -357,7 +357,7 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
     // Zou-He outlet node it was up to 40 % below the inlet flux, time-
     // averaged, in the Table 1 runs, and at the last interior column -2
     // to +7 %.  The inlet stays the seed's node average: the flow entering
-    // is smooth (the two agreed to 5e-8 in a test packing)
+    // is smooth (the two agreed to 1e-7 in a test packing)
     const int xOut = s.grid.nx - 2;
     bool machWarned = false;
 

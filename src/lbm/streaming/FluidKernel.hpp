@@ -83,7 +83,8 @@ enum class Access { pull, aaNonlocal, aaLocal };
 
 //- Pointers of one row sweep, at the run's first node k = 0: per-row
 //  pointers, so that a run's loop sets up nine (AA) or eighteen (pull)
-//  bases and no offsets (the set-up was ~50 cycles a run, a row has ~15)
+//  bases and no offsets (the set-up was ~150 instructions a run, with
+//  ~15 runs a row)
 struct RowArgs
 {
     //- pull: ld_i[k] = f*_i of the source node of k (s_i[n - off_i])
@@ -239,24 +240,18 @@ template<bool Force, class T, std::size_t... I>
     closeMass(rho, out);
 }
 
-//- TRT update of the pair (i, -i):
-//    f*_+-i = f_+-i + E +- O,
-//    E = -oP (f+ - feq+) + sP S+,  O = -oM (f- - feq-) + sM S-,
-//  with the even/odd parts feq+ = w rho (1 + 4.5 cu^2 - 1.5 uu), feq- =
-//  w rho 3 cu and Guo's S+ = w (9 cu cF - 3 uF), S- = w 3 cF; gx, gy are
-//  T so that the IMB kernel can pass per-node weighted forces
+//- Guo's forcing terms of the pair (i, -i) added to its even and odd
+//  updates E, O (S+ = w (9 cu cF - 3 uF), S- = w 3 cF), then the pair's
+//  post-collision populations f*_+-i = f_+-i + E +- O; shared by the TRT
+//  and the solid (IMB) pair updates
 template<bool Force, int I, class T, class G, class R>
-[[gnu::always_inline]] inline void trtPair
+[[gnu::always_inline]] inline void finishPair
 (
-    const T (&f)[9], T (&out)[9], T rho, T ux, T uy, T uu, T uF, R oP, R oM,
-    R sP, R sM, G gx, G gy, T& E, T& O
+    const T (&f)[9], T (&out)[9], T cu, T uF, R sP, R sM, G gx, G gy, T E,
+    T O
 )
 {
     constexpr int o = Dir<I>::opp;
-    const T cu = cdot<I>(ux, uy);
-    const T wr = Dir<I>::w * rho;
-    E = -(oP * (0.5 * (f[I] + f[o]) - wr * (1.0 + 4.5 * cu * cu - uu)));
-    O = -(oM * (0.5 * (f[I] - f[o]) - wr * 3.0 * cu));
     if constexpr (Force)
     {
         const G cg = cdot<I>(gx, gy);
@@ -267,6 +262,27 @@ template<bool Force, int I, class T, class G, class R>
     out[o] = f[o] + E - O;
 }
 
+//- TRT update of the pair (i, -i):
+//    f*_+-i = f_+-i + E +- O,
+//    E = -oP (f+ - feq+) + sP S+,  O = -oM (f- - feq-) + sM S-,
+//  with the even/odd parts feq+ = w rho (1 + 4.5 cu^2 - 1.5 uu), feq- =
+//  w rho 3 cu and Guo's S+ = w (9 cu cF - 3 uF), S- = w 3 cF (finishPair)
+template<bool Force, int I, class T, class G, class R>
+[[gnu::always_inline]] inline void trtPair
+(
+    const T (&f)[9], T (&out)[9], T rho, T ux, T uy, T uu, T uF, R oP, R oM,
+    R sP, R sM, G gx, G gy
+)
+{
+    constexpr int o = Dir<I>::opp;
+    const T cu = cdot<I>(ux, uy);
+    const T wr = Dir<I>::w * rho;
+    const T E =
+        -(oP * (0.5 * (f[I] + f[o]) - wr * (1.0 + 4.5 * cu * cu - uu)));
+    const T O = -(oM * (0.5 * (f[I] - f[o]) - wr * 3.0 * cu));
+    finishPair<Force, I>(f, out, cu, uF, sP, sM, gx, gy, E, O);
+}
+
 template<bool Force, class T, class G, class R, std::size_t... I>
 [[gnu::always_inline]] inline void trtPairs
 (
@@ -274,9 +290,8 @@ template<bool Force, class T, class G, class R, std::size_t... I>
     R sP, R sM, G gx, G gy, std::index_sequence<I...>
 )
 {
-    T E, O;
-    (trtPair<Force, I>(f, out, rho, ux, uy, uu, uF, oP, oM, sP, sM, gx, gy, E,
-                       O), ...);
+    (trtPair<Force, I>(f, out, rho, ux, uy, uu, uF, oP, oM, sP, sM, gx, gy),
+     ...);
 }
 
 //- TRT node with Guo forcing F = g split into even and odd parts
@@ -493,14 +508,7 @@ template<bool Force, bool Moving, int I, class T>
     q = B * q;
     T E = B * (sEqP - eqP) - a * (0.5 * (f[I] + f[o]) - eqP);
     T O = q - b * nM;
-    if constexpr (Force)
-    {
-        const T cg = cdot<I>(gx, gy);
-        E += sP * (Dir<I>::w * (9.0 * cu * cg - uF));
-        O += sM * (Dir<I>::w * 3.0 * cg);
-    }
-    out[I] = f[I] + E + O;
-    out[o] = f[o] + E - O;
+    finishPair<Force, I>(f, out, cu, uF, sP, sM, gx, gy, E, O);
     qx += cmul<Dir<I>::ix>(q);
     qy += cmul<Dir<I>::iy>(q);
 }
