@@ -73,8 +73,16 @@ double copyBandwidth(double* perCpu = nullptr)
     const std::size_t n = (512ull << 20) / sizeof(double);
     if (a.size() != n)
     {
-        a.assign(n, 1.0);
-        b.assign(n, 0.0);
+        a.resize(n);
+        b.resize(n);
+        // First touch in parallel, as the sweep's arrays are used (the
+        // pages then sit where the copy's threads run)
+        #pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            a[i] = 1.0;
+            b[i] = 0.0;
+        }
     }
     double* pa = a.data();
     double* pb = b.data();

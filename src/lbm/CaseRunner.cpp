@@ -41,11 +41,6 @@ std::string humanSeconds(double s)
     return os.str();
 }
 
-//- Mass flux through node column x over rho0 H (lattice velocity units):
-//  the superficial velocity at the reference density.  The mass flux is
-//  the same in every column at steady state, whereas u = j / rho differs
-//  by O(drho) between inlet and outlet, and in periodic runs drifts with
-//  the slow mass uptake of the particle interiors (Simulation.hpp).
 //- Keep the header and the rows of steps <= last of a time-series CSV
 //  (first column: step); a missing file is left missing
 void keepTimeSeriesUpTo(const std::string& path, long last)
@@ -69,18 +64,6 @@ void keepTimeSeriesUpTo(const std::string& path, long last)
     std::ofstream(path, std::ios::trunc) << kept;
 }
 
-
-double columnVelocity(const Simulation& sim, int x)
-{
-    const Grid& g = sim.grid();
-    double s = 0.0;
-    for (int y = 0; y < g.ny; ++y)
-    {
-        const std::size_t n = g.index(x, y);
-        s += sim.rho()[n] * sim.ux()[n];
-    }
-    return s / g.ny;
-}
 
 } // namespace
 
@@ -187,7 +170,8 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
     Simulation sim(s, disks);
     // The steady-state monitor's memory, stored in the checkpoint (JSON)
     std::string runnerState;
-    if (!c.restartFrom.empty())
+    const bool restarted = !c.restartFrom.empty();
+    if (restarted)
     {
         sim.readCheckpoint(c.restartFrom, &runnerState);
         log << "Restarted from " << c.restartFrom << " at step "
@@ -226,7 +210,6 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
                << "," << p.omega << "\n";
         }
     }
-    const bool restarted = !c.restartFrom.empty();
     const long restartStep = sim.stepCount();
     if (restarted)
     {
@@ -371,7 +354,11 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
         sim.totalForce(fxl, fyl);
         Fx = units.forceToPhysical(fxl);
         Fy = units.forceToPhysical(fyl);
-        uIn = units.velocityToPhysical(columnVelocity(sim, 0));
+        // Mass flux over rho0 H: the superficial velocity at the reference
+        // density (u = j / rho differs by O(drho) between inlet and outlet,
+        // and in periodic runs drifts with the slow mass uptake of the
+        // particle interiors, Simulation.hpp)
+        uIn = units.velocityToPhysical(sim.columnFlux(0));
         uOut = units.velocityToPhysical(sim.linkFlux(xOut));
 
         const long badCell = firstNonFiniteCell(sim);

@@ -239,7 +239,9 @@ public:
     //- Sum of the hydrodynamic forces and torques on all disks
     void totalForce(double& fx, double& fy) const;
 
-    //- Mean x velocity through the column x (uses stored macros)
+    //- Mean x momentum sum_y rho u_x / ny of the node column x (uses the
+    //  stored macros): the mass flux at steady state, to the accuracy of
+    //  the nodes' moments (linkFlux is exact)
     double columnFlux(int x) const;
 
     //- Mass per step and node row crossing from column x to x + 1 in the

@@ -454,6 +454,12 @@ readFrames(const fs::path& h5path, const std::string& dataset)
     {
         const hid_t d = H5Dopen2(f, ("/" + names.back() + "/" + dataset)
                                  .c_str(), H5P_DEFAULT);
+        if (d < 0)
+        {
+            ADD_FAILURE() << "no dataset " << dataset << " in " << h5path;
+            H5Fclose(f);
+            return {names, data};
+        }
         const hid_t sp = H5Dget_space(d);
         data.resize(H5Sget_simple_extent_npoints(sp));
         H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT,

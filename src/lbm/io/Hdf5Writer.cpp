@@ -202,14 +202,6 @@ Hdf5Writer::Hdf5Writer(const std::string& base, int nx, int ny, double h)
 {}
 
 
-std::vector<long> Hdf5Writer::steps() const
-{
-    std::vector<long> s;
-    for (const auto& st : steps_) { s.push_back(st.first); }
-    return s;
-}
-
-
 void Hdf5Writer::write(const FieldFrame& frame)
 {
     const hid_t f = H5Fopen(h5_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);

@@ -64,9 +64,6 @@ public:
 
     void write(const FieldFrame& frame);
 
-    //- Steps of the frames in the file, in order
-    std::vector<long> steps() const;
-
     const std::string& file() const { return h5_; }
 };
 
