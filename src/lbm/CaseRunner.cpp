@@ -217,9 +217,12 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
         // series then continues as the uninterrupted run's
         keepTimeSeriesUpTo(dir + "/timeSeries.csv", restartStep);
     }
-    std::ofstream ts(dir + "/timeSeries.csv",
-                     restarted ? std::ios::app : std::ios::trunc);
-    if (!restarted)
+    // A restart into a folder without the series starts a new one
+    const std::string tsPath = dir + "/timeSeries.csv";
+    const bool continueSeries = restarted && std::filesystem::exists(tsPath)
+        && std::filesystem::file_size(tsPath) > 0;
+    std::ofstream ts(tsPath, continueSeries ? std::ios::app : std::ios::trunc);
+    if (!continueSeries)
     {
         ts << "step,time_s,Fx_N_per_m,Fy_N_per_m,inletVelocity_m_s,"
               "outletVelocity_m_s,change\n";

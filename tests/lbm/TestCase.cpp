@@ -499,6 +499,9 @@ TEST(CaseRunner, restartContinuesTimeSeriesAndHdf5Series)
     runTo(300, "full", "");
     runTo(150, "part", "");
     fs::copy_file(d / "part" / "checkpoint.bin", d / "ck150.bin");
+    // A restart into a new folder starts its series with the header
+    runTo(200, "fresh", "ck150.bin");
+    EXPECT_EQ(fileText(d / "fresh" / "timeSeries.csv").rfind("step,", 0), 0u);
     runTo(250, "part", "ck150.bin");
     ASSERT_EQ(readFrames(d / "part" / "fields.h5", "fields/ux").first.size(),
               3u);  // 100, 200, 250
