@@ -86,7 +86,10 @@ def runCase(lbm, case, runDir, label, prog, resume=False, average=True):
         with open(casePath) as f:
             same = json.load(f) == case
         if same:
-            return loadSummary(summaryFile, out, None, average)
+            s = loadSummary(summaryFile, out, None, average)
+            # A diverged run exited non-zero: run it again, as without --resume
+            if s['status'] != 'diverged':
+                return s
     with open(casePath, 'w') as f:
         json.dump(case, f, indent=2)
     if os.path.exists(summaryFile):
@@ -243,12 +246,14 @@ def publish(tmp, outDir):
     os.rename(tmp, outDir)
 
 
-def verdict(what, errors, tolerance, wall, outDir):
-    """Print the force-balance verdict; exit code 0 (pass) or 3 (fail)."""
-    worst = max(abs(e) for e in errors)
-    ok = worst <= tolerance
-    print('%s: %d runs in %.0f s; worst |F/(A dP) - 1| = %.3f %%; %s'
-          % (what, len(errors), wall, 100 * worst,
+def verdict(what, errors, tolerance, wall, outDir, unit='runs', labels=None):
+    """Print the force-balance verdict (labels: names of the runs, the
+    worst one is printed); exit code 0 (pass) or 3 (fail, or a NaN)."""
+    k = max(range(len(errors)), key=lambda n: abs(errors[n]))
+    ok = all(abs(e) <= tolerance for e in errors)   # a NaN fails
+    print('%s: %d %s in %.0f s; worst |F/(A dP) - 1| = %.3f %%%s; %s'
+          % (what, len(errors), unit, wall, 100 * abs(errors[k]),
+             ' (sample %s)' % labels[k] if labels else '',
              'PASS' if ok else 'FAIL (tolerance %.2f %%)' % (100 * tolerance)))
     print('Results: ' + outDir)
     return 0 if ok else 3

@@ -220,10 +220,12 @@ def exponentStatement(fitText):
     a, alo, ahi = fitValue(fitText, 'c fixed', 'a')
     inside = lambda v, lo, hi: 'inside' if lo <= v <= hi else 'outside'   # noqa: E731
     return ('**Answer.** With c = -1, b = %.3g (95 %% CI %.3g to %.3g): the seed\'s b = -7.25 is '
-            '%s it, so its porosity exponent does not hold on these packings. With c free, '
+            '%s it, so its porosity exponent %s on these packings. With c free, '
             'c = %.3g (CI %.3g to %.3g): c = -1 is %s it. The prefactor with c = -1, a = %.3g '
             '(CI %.3g to %.3g), has the seed\'s 28.2087 %s it.'
-            % (b, blo, bhi, inside(-7.25, blo, bhi), c, clo, chi, inside(-1, clo, chi),
+            % (b, blo, bhi, inside(-7.25, blo, bhi),
+               'holds' if blo <= -7.25 <= bhi else 'does not hold', c, clo, chi,
+               inside(-1, clo, chi),
                a, alo, ahi, inside(28.2087, alo, ahi)))
 
 
@@ -233,9 +235,10 @@ def diFeliceStatement(drag, lbmDrag, states):
     return ('**Di Felice.** As published (C_D with the square root, on disks per unit solid '
             'volume) it gives a median %.3g of our LBM drag (%.3g to %.3g); the seed\'s '
             'evaluation of it gives a median %.2g (%.2g to %.2g), i.e. %.0f times less drag '
-            'than the correct formula: the seed\'s under-prediction of drag by Di Felice is '
-            'mostly that evaluation, not the law.'
-            % (median(r), min(r), max(r), median(q), min(q), max(q), median(r) / median(q)))
+            'than the correct formula%s.'
+            % (median(r), min(r), max(r), median(q), min(q), max(q), median(r) / median(q),
+               ': the seed\'s under-prediction of drag by Di Felice is mostly that evaluation, '
+               'not the law' if median(r) / median(q) > 10 else ''))
 
 
 def plot(d, states, drag, lbmDrag, fitText):

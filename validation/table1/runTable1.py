@@ -39,7 +39,8 @@ sys.path.insert(0, os.path.join(HERE, '..', 'common'))
 from lbmRuns import (ROOT, LENGTH, HEIGHT, RHO, NU, G, HYDRO, LAWS,  # noqa: E402
                      AVERAGE_FRACTION, caseDict, runCase, stateText, evaluateLaws,
                      fitDrag, fittedPowerLaw, median, commandLine, momentumBalance,
-                     BALANCE_COLUMN, tool as findTool, fail as failWith)
+                     BALANCE_COLUMN, publish, verdict, tool as findTool,
+                     fail as failWith)
 
 PROG = 'runTable1'
 TABLE1 = os.path.join(ROOT, 'validation', 'seedTable1', 'table1.csv')
@@ -246,18 +247,9 @@ def main():
         import plotTable1   # matplotlib only when plotting
         plotTable1.plotAll(tmp)
 
-    # all-or-nothing: replace the output folder
-    if os.path.exists(outDir):
-        shutil.rmtree(outDir)
-    os.rename(tmp, outDir)
-    worst = max(states, key=lambda st: abs(st['error']))
-    ok = all(abs(st['error']) <= a.tolerance and st['summary']['status'] != 'diverged'
-             for st in states)
-    print('Table 1: %d samples in %.0f s; worst |F/(A dP) - 1| = %.3f %% (sample %d); %s'
-          % (len(states), wallTotal, 100 * abs(worst['error']), worst['sample'],
-             'PASS' if ok else 'FAIL (tolerance %.2f %%)' % (100 * a.tolerance)))
-    print('Results: ' + outDir)
-    return 0 if ok else 3
+    publish(tmp, outDir)   # all-or-nothing
+    return verdict('Table 1', [st['error'] for st in states], a.tolerance, wallTotal, outDir,
+                   'samples', [st['sample'] for st in states])
 
 
 def writeReport(d, states, drag, laws, lbmDrag, fitText, spacing, a, packTime, wallTotal):
@@ -286,10 +278,13 @@ def writeReport(d, states, drag, laws, lbmDrag, fitText, spacing, a, packTime, w
              'leaving the packing make non-zero (the outflow profile is less uniform than the '
              'inflow, so more momentum leaves than enters: column "momentum out", in %% of '
              'A dP). Our force against the exact balance: worst |F/balance - 1| = **%.4f %%** '
-             '(sample %d), i.e. the solver conserves momentum; the deviations from A dP are '
-             'this exit loss, which grows with rho u^2 / dP.\n'
+             '(sample %d)%s.\n'
              % (BALANCE_COLUMN, 100 * abs(worstCv['balance']['forceOverBalance'] - 1),
-                worstCv['sample']))
+                worstCv['sample'],
+                ', i.e. the solver conserves momentum; the deviations from A dP are this exit '
+                'loss, which grows with rho u^2 / dP'
+                if abs(worstCv['balance']['forceOverBalance'] - 1) <= 0.01 else
+                ': MORE than 1 %, so not only the exit loss: check these runs'))
     L.append('State: `steady` when the relative spread of total force and inlet flux over '
              '1000 steps fell below 1e-5; runs still unsteady after --max-steps (shedding '
              'wakes at the higher Reynolds numbers) are time-averaged over their last '
