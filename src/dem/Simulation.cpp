@@ -214,12 +214,12 @@ void Simulation::forces(bool kick)
     const double Lx = domain.length().x();
     const double Ly = domain.length().y();
 
-    // One pair: geometry, kernel; returns false if not in contact
     // the common case (one plain linear law) gets its own instantiation of
     // the loops, without the per-pair branches on the law's options
     const bool plainLinear = oneLaw && isPlainLinear(laws[0]);
     const LinearCoeffs lin =
         plainLinear ? linearCoeffs(laws[0]) : LinearCoeffs{};
+    // One pair: geometry, kernel; returns false if not in contact
     auto pairKernel =
         [=](auto plain, int q, Vec2& F, double& Ti, double& Tj) -> bool
     {
@@ -292,7 +292,7 @@ void Simulation::forces(bool kick)
     Vec2* const wForce = wallForce_.data();
     double* const wEnergy = wallEnergy_.data();
     double* const wOverlap = wallOverlap_.data();
-    const double* const pmass = p.mass.data();
+    const double* const pm = p.mass.data();
     const double* const pinert = p.inertia.data();
     const int nMatW = nMat_;
     auto finishParticle = [=](int k, Vec2& F, double& T)
@@ -325,7 +325,7 @@ void Simulation::forces(bool kick)
                 vrel.dot(nrm),
                 vrel.dot(t),
                 pw[k],
-                pmass[k],
+                pm[k],
                 pr[k],
                 depth,
                 h,
@@ -344,7 +344,7 @@ void Simulation::forces(bool kick)
         }
         if (damp > 0.0)
         {
-            F -= damp*pmass[k]*pv[k];
+            F -= damp*pm[k]*pv[k];
             T -= damp*pinert[k]*pw[k];
         }
     };
@@ -382,7 +382,6 @@ void Simulation::forces(bool kick)
 
     Vec2* const f = p.f.data();
     double* const tq = p.torque.data();
-    const double* const pm = p.mass.data();
     const Vec2* const pfe = p.fExt.data();
     const double* const pte = p.torqueExt.data();
 
@@ -439,40 +438,43 @@ void Simulation::forces(bool kick)
         }
     };
 
+    // The three phases, written once.  Their worksharing directives are
+    // orphaned: inside the parallel region below they share the work; with
+    // one block (or without OpenMP) they run on the calling thread alone,
+    // in the same order, without the team start-up a parallel region costs
+    // even with a false if-clause (microseconds, see core/Parallel.hpp)
+    auto phases = [&]
+    {
+#ifdef _OPENMP
+        #pragma omp for schedule(static)
+#endif
+        for (int b = 0; b < nb; ++b)
+        {
+            if (plainLinear) blockTask(std::true_type{}, b);
+            else blockTask(std::false_type{}, b);
+        }
+#ifdef _OPENMP
+        #pragma omp single
+#endif
+        crossingScatter();
+#ifdef _OPENMP
+        #pragma omp for schedule(static)
+#endif
+        for (int k = 0; k < n; ++k)
+        {
+            finishParticle(k, f[k], tq[k]);
+            if (kick) VelocityVerlet::kick(p, 0.5*h, k);
+        }
+    };
 #ifdef _OPENMP
     if (nb > 1)
     {
         #pragma omp parallel
-        {
-            #pragma omp for schedule(static)
-            for (int b = 0; b < nb; ++b)
-            {
-                if (plainLinear) blockTask(std::true_type{}, b);
-                else blockTask(std::false_type{}, b);
-            }
-            #pragma omp single
-            crossingScatter();
-            #pragma omp for schedule(static)
-            for (int k = 0; k < n; ++k)
-            {
-                finishParticle(k, f[k], tq[k]);
-                if (kick) VelocityVerlet::kick(p, 0.5*h, k);
-            }
-        }
+        phases();
         return;
     }
 #endif
-    for (int b = 0; b < nb; ++b)
-    {
-        if (plainLinear) blockTask(std::true_type{}, b);
-        else blockTask(std::false_type{}, b);
-    }
-    crossingScatter();
-    for (int k = 0; k < n; ++k)
-    {
-        finishParticle(k, f[k], tq[k]);
-        if (kick) VelocityVerlet::kick(p, 0.5*h, k);
-    }
+    phases();
 }
 
 
@@ -510,7 +512,7 @@ void Simulation::step()
         }
     }
     // forces, then the second half kick of each particle in the same loop
-    // (VelocityVerlet::afterForces, fused: one pass and one barrier less)
+    // (VelocityVerlet::kick, fused: one pass and one barrier less)
     forces(true);
     time_ += dt;
     ++steps_;
@@ -557,21 +559,17 @@ double Simulation::gravitationalEnergy() const
 
 Vec2 Simulation::sumContactForces() const
 {
-    // per particle, as the integrator sees them
-    Vec2 s = Vec2::Zero();
-    const auto& off = nlist_.offsets();
-    const auto& inc = nlist_.incident();
-    for (std::size_t k = 0; k + 1 < off.size(); ++k)
+    // scattered to the particles in pair order (i gets +F, j gets -F),
+    // then summed over the particles
+    const auto& pairs = nlist_.pairs();
+    std::vector<Vec2> F(particles.size(), Vec2::Zero());
+    for (std::size_t q = 0; q < pairResult_.size(); ++q)
     {
-        Vec2 F = Vec2::Zero();
-        for (int c = off[k]; c < off[k + 1]; ++c)
-        {
-            const int q = inc[c];
-            if (q >= 0) F += pairResult_[q].F;
-            else F -= pairResult_[-q - 1].F;
-        }
-        s += F;
+        F[pairs[q].i] += pairResult_[q].F;
+        F[pairs[q].j] -= pairResult_[q].F;
     }
+    Vec2 s = Vec2::Zero();
+    for (const Vec2& Fk : F) s += Fk;
     return s;
 }
 

@@ -35,6 +35,7 @@ Description
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -403,6 +404,15 @@ std::string setupError(const std::string& file, const std::string& from,
     return fatalIOMessage([&c] { caseObjects o(c); });
 }
 
+// Each of the names occurs in the error message m
+void expectNames(const std::string& m, std::initializer_list<const char*> names)
+{
+    for (const char* name : names)
+    {
+        EXPECT_TRUE(contains(m, name)) << '"' << name << "\" not in: " << m;
+    }
+}
+
 } // End anonymous namespace
 
 TEST(badInput, unknownDragModel_listsValidNames)
@@ -411,12 +421,14 @@ TEST(badInput, unknownDragModel_listsValidNames)
     (
         "constant/couplingProperties", "type proposed2D;", "type Stokes2D;"
     );
-    EXPECT_TRUE(contains(m, "couplingProperties")) << m;
-    EXPECT_TRUE(contains(m, "Stokes2D")) << m;
-    for (const char* name : {"DiFelice", "Gidaspow", "proposed2D", "powerLaw"})
-    {
-        EXPECT_TRUE(contains(m, name)) << name << " not listed: " << m;
-    }
+    expectNames
+    (
+        m,
+        {
+            "couplingProperties", "Stokes2D",
+            "DiFelice", "Gidaspow", "proposed2D", "powerLaw"
+        }
+    );
 }
 
 TEST(badInput, unknownVoidFractionModel_listsValidNames)
@@ -425,10 +437,10 @@ TEST(badInput, unknownVoidFractionModel_listsValidNames)
     (
         "constant/couplingProperties", "type exact;", "type divided;"
     );
-    EXPECT_TRUE(contains(m, "couplingProperties")) << m;
-    EXPECT_TRUE(contains(m, "voidFraction")) << m;
-    EXPECT_TRUE(contains(m, "divided")) << m;
-    EXPECT_TRUE(contains(m, "centre") && contains(m, "exact")) << m;
+    expectNames
+    (
+        m, {"couplingProperties", "voidFraction", "divided", "centre", "exact"}
+    );
 }
 
 TEST(badInput, unknownMomentumExchangeAndFormulation_listValidNames)
@@ -437,11 +449,9 @@ TEST(badInput, unknownMomentumExchangeAndFormulation_listValidNames)
     (
         "constant/couplingProperties", "type implicit;", "type semi;"
     );
-    EXPECT_TRUE(contains(m, "couplingProperties")) << m;
-    EXPECT_TRUE(contains(m, "implicit") && contains(m, "explicitSource")) << m;
+    expectNames(m, {"couplingProperties", "implicit", "explicitSource"});
     m = setupError("constant/couplingProperties", "modelA;", "modelC;");
-    EXPECT_TRUE(contains(m, "couplingProperties")) << m;
-    EXPECT_TRUE(contains(m, "modelA") && contains(m, "modelB")) << m;
+    expectNames(m, {"couplingProperties", "modelA", "modelB"});
 }
 
 TEST(badInput, unknownInterpolation_listsValidNames)
@@ -450,23 +460,25 @@ TEST(badInput, unknownInterpolation_listsValidNames)
     (
         "constant/couplingProperties", "U cellPoint;", "U cellPointy;"
     );
-    EXPECT_TRUE(contains(m, "couplingProperties")) << m;
-    EXPECT_TRUE(contains(m, "entry U")) << m;
-    EXPECT_TRUE(contains(m, "cellPoint") && contains(m, "cell")) << m;
+    // valid names that are not part of the echoed bad name "cellPointy"
+    expectNames
+    (
+        m, {"couplingProperties", "entry U", "cellPointy", "cellPointFace",
+            "pointMVC"}
+    );
 }
 
 TEST(badInput, porosityBoundOutsideZeroOne_namesAlphaMin)
 {
     for (const char* bad : {"0", "1", "1.5", "-0.2"})
     {
+        SCOPED_TRACE(std::string("alphaMin ") + bad);
         const std::string m = setupError
         (
             "constant/couplingProperties", "alphaMin        0.3;",
             std::string("alphaMin        ") + bad + ";"
         );
-        EXPECT_TRUE(contains(m, "couplingProperties")) << m;
-        EXPECT_TRUE(contains(m, "alphaMin")) << bad << ": " << m;
-        EXPECT_TRUE(contains(m, "(0, 1)")) << m;
+        expectNames(m, {"couplingProperties", "alphaMin", "(0, 1)"});
     }
 }
 
@@ -476,10 +488,10 @@ TEST(badInput, demStepNotDividingFluidStep_namesDemDeltaT)
     (
         "constant/couplingProperties", "deltaT      1e-4;", "deltaT      3e-4;"
     );
-    EXPECT_TRUE(contains(m, "couplingProperties")) << m;
-    EXPECT_TRUE(contains(m, "dem")) << m;
-    EXPECT_TRUE(contains(m, "deltaT")) << m;
-    EXPECT_TRUE(contains(m, "does not divide")) << m;
+    expectNames
+    (
+        m, {"couplingProperties", "dem", "deltaT", "does not divide"}
+    );
 }
 
 TEST(badInput, particleOutsideMesh_namesParticlesFile)
@@ -488,21 +500,20 @@ TEST(badInput, particleOutsideMesh_namesParticlesFile)
     (
         "constant/particles.csv", "0.0142,0.0079,", "0.0142,0.0179,"
     );
-    EXPECT_TRUE(contains(m, "couplingProperties")) << m;
-    EXPECT_TRUE(contains(m, "particles")) << m;
-    EXPECT_TRUE(contains(m, "outside the mesh")) << m;
-    EXPECT_TRUE(contains(m, "particle 4")) << m;
+    expectNames
+    (
+        m,
+        {"couplingProperties", "particles", "outside the mesh", "particle 4"}
+    );
 }
 
 TEST(badInput, unreadableParticleFile_namesFileKey)
 {
-    std::string m = setupError
+    const std::string m = setupError
     (
         "constant/particles.csv", "0.0142,0.0079,0.002", "0.0142,0.0079,abc"
     );
-    EXPECT_TRUE(contains(m, "couplingProperties")) << m;
-    EXPECT_TRUE(contains(m, "entry file")) << m;
-    EXPECT_TRUE(contains(m, "line 6")) << m;
+    expectNames(m, {"couplingProperties", "entry file", "line 6"});
 }
 
 

@@ -86,6 +86,11 @@ TEST(Parallel, oneAndTwoThreadsBitwiseIdentical)
     // Two threads must really run (OMP_THREAD_LIMIT or OMP_DYNAMIC could
     // silently give one, and the comparison would prove nothing)
     omp_set_num_threads(2);
+    // back to one thread however the test ends (skip, failed ASSERT)
+    struct ResetThreads
+    {
+        ~ResetThreads() { omp_set_num_threads(1); }
+    } resetThreads;
     int team = 0;
     #pragma omp parallel
     {
@@ -94,7 +99,6 @@ TEST(Parallel, oneAndTwoThreadsBitwiseIdentical)
     }
     if (team < 2)
     {
-        omp_set_num_threads(1);
         GTEST_SKIP() << "only one OpenMP thread available (OMP_THREAD_LIMIT?)";
     }
     for (bool ordered : {false, true})
@@ -110,6 +114,5 @@ TEST(Parallel, oneAndTwoThreadsBitwiseIdentical)
         }
         EXPECT_EQ(differ, 0) << "ordered = " << ordered;
     }
-    omp_set_num_threads(1);
 #endif
 }

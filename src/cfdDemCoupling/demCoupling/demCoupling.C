@@ -19,6 +19,7 @@ License
 #include "OSspecific.H"
 
 #include "csvReader.hpp"
+#include "core/Parallel.hpp"
 #include "packing/Packing.hpp"
 
 #include <cmath>
@@ -757,30 +758,33 @@ void Foam::demCoupling::evolveDEM(const scalar deltaT)
         return;
     }
     // Drag from the particle velocity of each sub-step; the force the
-    // fluid receives is the mean of the sub-step drags
+    // fluid receives is the mean of the sub-step drags.  Each step()
+    // evaluates the forces, and so calls the hook, exactly once: setupDEM
+    // ran sim_.setup() and the particle count never changes afterwards.
     std::vector<dem::Vec2> dragSum(n, dem::Vec2::Zero());
-    label nCalls = 0;
     sim_.forceHook = [&](dem::Simulation& s)
     {
-        for (label i = 0; i < n; ++i)
+        // each i writes only its own slots
+        dem::parallelFor(n, [&](int i)
         {
-            const dem::Vec2 Fd = Kc_[i]*(Uf_[i] - s.particles.v[i]);
-            s.particles.fExt[i] = Fd + FgradP_[i] + Fbuoy_[i];
-            dragSum[i] += Fd;
-        }
-        ++nCalls;
+            const dem::Vec2& vp = s.particles.v[i];
+            const cfdDem::Vec Fd = cfdDem::dragForce
+            (
+                Kc_[i], {Uf_[i].x(), Uf_[i].y()}, {vp.x(), vp.y()}
+            );
+            const dem::Vec2 Fdv(Fd[0], Fd[1]);
+            s.particles.fExt[i] = Fdv + FgradP_[i] + Fbuoy_[i];
+            dragSum[i] += Fdv;
+        });
     };
     for (label k = 0; k < nSub_; ++k)
     {
         sim_.step();
     }
     sim_.forceHook = nullptr;
-    if (nCalls > 0)
+    for (label i = 0; i < n; ++i)
     {
-        for (label i = 0; i < n; ++i)
-        {
-            Fdrag_[i] = dragSum[i]/nCalls;
-        }
+        Fdrag_[i] = dragSum[i]/nSub_;
     }
 }
 

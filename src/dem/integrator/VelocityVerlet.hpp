@@ -7,13 +7,13 @@ Description
     rotation, split into the halves before and after the force evaluation:
         beforeForces: v += dt/2 F/m, omega += dt/2 T/I, x += dt v,
                       theta += dt omega
-        afterForces : v += dt/2 F/m, omega += dt/2 T/I
+        kick (after): v += dt/2 F/m, omega += dt/2 T/I, per particle
     Second order and symplectic for conservative forces.  Fixed particles
     (1/m = 0) do not move.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "core/Parallel.hpp"
+#include "core/Types.hpp"
 #include "neighbour/Domain.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -89,21 +89,14 @@ struct VelocityVerlet
         return std::sqrt(vmax2);
     }
 
-    //- The half kick of particle i with h = dt/2 (afterForces for one
-    //  particle; Simulation::step fuses it into the force loop)
+    //- The half kick of particle i with h = dt/2 (the half after the
+    //  forces; Simulation::step fuses it into the force loop)
     static void kick(ParticleSet& p, double h, int i)
     {
         const double im = p.invMass[i];
         Vec2& v = p.v[i];
         v = Vec2(v.x() + h*im*p.f[i].x(), v.y() + h*im*p.f[i].y());
         p.omega[i] += h*p.invInertia[i]*p.torque[i];
-    }
-
-    static void afterForces(ParticleSet& p, double dt)
-    {
-        const int n = static_cast<int>(p.size());
-        const double h = 0.5*dt;
-        parallelFor(n, [&](int i) { kick(p, h, i); });
     }
 };
 

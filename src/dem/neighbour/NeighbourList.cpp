@@ -192,21 +192,6 @@ void NeighbourList::build(const ParticleSet& p, const Domain& dom)
     }
     pairs_.swap(fresh);
 
-    const int n = static_cast<int>(p.size());
-    offset_.assign(n + 1, 0);
-    for (const auto& e : pairs_)
-    {
-        ++offset_[e.i + 1];
-        ++offset_[e.j + 1];
-    }
-    for (int i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
-    incident_.assign(offset_[n], 0);
-    std::vector<int> fill(offset_.begin(), offset_.end() - 1);
-    for (int q = 0; q < static_cast<int>(pairs_.size()); ++q)
-    {
-        incident_[fill[pairs_[q].i]++] = q;
-        incident_[fill[pairs_[q].j]++] = -(q + 1);
-    }
     xBuild_ = p.x;
     rBuild_ = p.radius;
     ++nBuilds_;
@@ -232,8 +217,6 @@ void NeighbourList::updatePairConstants(const ParticleSet& p)
 void NeighbourList::clear()
 {
     pairs_.clear();
-    offset_.clear();
-    incident_.clear();
     xBuild_.clear();
     rBuild_.clear();
     nBuilds_ = 0;

@@ -8,9 +8,10 @@ Description
     list is rebuilt when a particle has moved (or grown) by more than half
     the skin since the last build, so no contact is ever missed; contact
     history is carried over to the new list.  Work per build and per step
-    is O(N).  Pairs are sorted by (i, j) and an incidence list (CSR, in
-    pair order) lets the force loop sum forces in a fixed order: results
-    are bitwise independent of the number of threads.
+    is O(N).  Pairs are sorted by (i, j), so the force loop (blocks of
+    particles owning contiguous pair ranges, see Simulation::forces) sums
+    forces in a fixed order: results are bitwise independent of the number
+    of threads.
 
     bruteForcePairs() is the O(N^2) reference used by the tests.
 
@@ -63,12 +64,6 @@ public:
     const std::vector<PairEntry>& pairs() const { return pairs_; }
     std::vector<PairEntry>& pairs() { return pairs_; }
 
-    //- Incidence CSR: pairs of particle k are
-    //  incident_[offset_[k] .. offset_[k+1]), value = pair index (>= 0 when
-    //  k is i of the pair, -(index+1) when k is j)
-    const std::vector<int>& offsets() const { return offset_; }
-    const std::vector<int>& incident() const { return incident_; }
-
     //- Number of builds so far
     long builds() const { return nBuilds_; }
 
@@ -84,7 +79,6 @@ public:
 private:
     double skin_;
     std::vector<PairEntry> pairs_;
-    std::vector<int> offset_, incident_;
     std::vector<Vec2> xBuild_;
     std::vector<double> rBuild_;
     long nBuilds_ = 0;
