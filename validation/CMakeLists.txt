@@ -2,6 +2,8 @@
 # through README's test command.  The full runs are their own commands
 # (validation/*/Allrun).  Debian's python3 with matplotlib (./Allwmake
 # installs it); one OpenMP thread, since ctest runs tests side by side.
+add_subdirectory(squareArray)
+
 find_program(VALIDATION_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT VALIDATION_PYTHON)
     add_test(NAME validation.pythonMissing COMMAND ${CMAKE_COMMAND} -E false)

@@ -15,6 +15,7 @@ add_library(lbmImb STATIC
     io/CaseConfig.cpp
     io/Hdf5Writer.cpp
     particles/RandomPacking.cpp
+    analysis/SquareArray.cpp
 )
 target_include_directories(lbmImb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Public: tests read the HDF5 output back

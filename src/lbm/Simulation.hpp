@@ -105,8 +105,8 @@ struct LatticeSetup
     double tau = 1.0;
     //- "BGK" or "TRT"
     std::string collision = "TRT";
-    //- TRT magic parameter
-    double Lambda = 3.0 / 16.0;
+    //- TRT magic parameter (collision/relaxation.hpp)
+    double Lambda = defaultMagicParameter;
     //- Body-force density (acceleration times density), lattice units
     double gx = 0.0;
     double gy = 0.0;

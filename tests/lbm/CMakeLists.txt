@@ -6,6 +6,7 @@ add_executable(TestLbm
     TestPoiseuille.cpp
     TestSolidFraction.cpp
     TestImb.cpp
+    TestSquareArray.cpp
     TestUnits.cpp
     TestCase.cpp
     TestRestartThreads.cpp

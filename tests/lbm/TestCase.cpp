@@ -76,7 +76,7 @@ TEST(CaseConfig, validCaseParsesWithDefaults)
     EXPECT_EQ(c.nx(), 40);
     EXPECT_EQ(c.ny(), 20);
     EXPECT_EQ(c.collision, "TRT");
-    EXPECT_DOUBLE_EQ(c.magicParameter, 3.0 / 16.0);
+    EXPECT_DOUBLE_EQ(c.magicParameter, defaultMagicParameter);
     EXPECT_EQ(c.kernel, "AA");
     // dP = rho g i L
     EXPECT_NEAR(c.pressureDrop, 1000 * 9.81 * 0.001 * 0.004, 1e-15);
@@ -213,6 +213,27 @@ TEST(ParticleCsv, outsideAndOverlappingParticlesAreReported)
     j["particles"] = {{"file", "q.csv"}};
     EXPECT_NE(errorOf(j.dump(), d.string()).find("within 2 cells of the "
               "inlet/outlet"), std::string::npos);
+}
+
+TEST(ParticleCsv, diskMustBeNarrowerThanThePeriod)
+{
+    // Periodic 4 x 2 mm: a 1.5 mm disk (wider than half the 2 mm period,
+    // as in a dense square array) is accepted, a 2 mm one is refused
+    const lbmTest::TempDir tmp("period");
+    const fs::path d = tmp.path();
+    {
+        std::ofstream f(d / "wide.csv");
+        f << "x,y,d\n0.002,0.001,1.5e-3\n";
+        std::ofstream g(d / "full.csv");
+        g << "x,y,d\n0.002,0.001,2e-3\n";
+    }
+    nlohmann::json j = nlohmann::json::parse(baseCase, nullptr, true, true);
+    j["domain"]["boundaryY"] = "periodic";
+    j["particles"] = {{"file", "wide.csv"}};
+    EXPECT_EQ(errorOf(j.dump(), d.string()), "");
+    j["particles"] = {{"file", "full.csv"}};
+    EXPECT_NE(errorOf(j.dump(), d.string()).find("is not narrower than the "
+              "period"), std::string::npos) << errorOf(j.dump(), d.string());
 }
 
 TEST(RandomPacking, deterministicNonOverlappingAndReportsUnreachable)

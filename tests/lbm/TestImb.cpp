@@ -8,11 +8,10 @@
               (Newton's third law, a prescribed moving and rotating disk);
               a rotating disk at a symmetric position feels no net force
               and a torque opposing its rotation;
-    validation  periodic square array of cylinders at low Re against Sangani
-              & Acrivos, Int. J. Multiphase Flow 8 (1982) 193, Table 1;
-              the seed's force balance (Eq. 19-20): a packing between a
+    validation  the seed's force balance (Eq. 19-20): a packing between a
               Zou-He pressure inlet and outlet, periodic in y, carries the
-              total force H dP at steady state.
+              total force H dP at steady state (the square arrays of
+              Sangani & Acrivos: TestSquareArray.cpp).
 \*---------------------------------------------------------------------------*/
 #include "Simulation.hpp"
 #include "imb/NobleTorczynski.hpp"
@@ -206,64 +205,6 @@ TEST(Imb, rotatingSymmetricDiskFeelsOnlyResistingTorque)
     );
     EXPECT_NEAR(r.fx / scale, 0.0, 1e-9);
     EXPECT_NEAR(r.fy / scale, 0.0, 1e-9);
-}
-
-namespace
-{
-
-//- Dimensionless drag K = F/(mu U) of a square array, solid fraction c,
-//  as Sangani & Acrivos define it: g L^2 / (mu U), U the superficial
-//  velocity (flux over the whole cell width), g the driving force density
-//  on the fluid (equivalent to the mean pressure gradient); also returns
-//  the steady force balance F / (g sum (1 - B)).
-double squareArrayK(int L, double c, double& balance)
-{
-    LatticeSetup s;
-    s.grid = Grid{L, L};
-    s.collision = "TRT";
-    s.tau = 0.8;
-    const double nu = (s.tau - 0.5) / 3.0;
-    // U ~ 1e-4: Re = U 2a / nu ~ 0.02, Stokes regime
-    s.gx = 2e-5 * nu / (L * L) * 51.53;
-    Disk d;
-    d.x = 0.5 * L;
-    d.y = 0.5 * L;
-    d.r = L * std::sqrt(c / M_PI);
-    Simulation sim(s, {d});
-    const double F = runToSteadyForce(sim, 200, 1e-9, 200000);
-    sim.step(true);
-    double q = 0.0, sumFluid = 0.0;
-    for (std::size_t n = 0; n < s.grid.size(); ++n)
-    {
-        q += sim.rho()[n] * sim.ux()[n];
-        sumFluid += 1.0 - sim.B(n);
-    }
-    balance = F / (s.gx * sumFluid);
-    const double U = q / (L * L);
-    return s.gx * L * L / (nu * U);
-}
-
-} // namespace
-
-TEST(Imb, squareArrayDragMatchesSanganiAcrivos)
-{
-    // Table 1 of Sangani & Acrivos (1982): c = 0.2 -> F/(mu U) = 51.53.
-    // Measured (TRT tau 0.8): -3.4 % at L = 30 (a = 7.6 cells), -0.8 % at
-    // L = 60: the IMB error of the boundary position decreases with
-    // resolution at about second order.  Gates: < 1.5 % at L = 60 and at
-    // least a 2.5-fold reduction from L = 30.
-    const double ref = 51.53;
-    double b30, b60;
-    const double e30 = squareArrayK(30, 0.2, b30) / ref - 1.0;
-    const double e60 = squareArrayK(60, 0.2, b60) / ref - 1.0;
-    RecordProperty("err30", std::to_string(e30));
-    RecordProperty("err60", std::to_string(e60));
-    EXPECT_LT(std::abs(e60), 0.015) << e60;
-    EXPECT_GT(std::abs(e30), 2.5 * std::abs(e60)) << e30 << " " << e60;
-    // Steady momentum balance (Simulation.hpp): 1e-9 steady tolerance
-    // leaves < 1e-6 of transient
-    EXPECT_NEAR(b30, 1.0, 1e-6);
-    EXPECT_NEAR(b60, 1.0, 1e-6);
 }
 
 TEST(Imb, seedForceBalancePressureDrivenPacking)

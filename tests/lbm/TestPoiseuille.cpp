@@ -95,6 +95,8 @@ double pressureError(int H, double tau, const char* collision = "TRT")
     s.bc.y = BoundaryY::wall;
     s.collision = collision;
     s.tau = tau;
+    // Exact walls (see pressureDrivenZouHeBgkSecondOrder)
+    s.Lambda = 3.0 / 16.0;
     const double nu = (tau - 0.5) / 3.0;
     const double umax = 0.01 * 20.0 / H;
     const double G = 8.0 * nu * umax / (H * H);   // -dp/dx

@@ -158,19 +158,11 @@ SolidMap buildSolidMap(const Grid& g, const std::vector<Disk>& disks,
         for (; k < hits.size() && hits[k].cell == c.cell; ++k)
         {
             const Hit& h = hits[k];
-            if
-            (
-                c.count > 0 && m.entries.back().body == h.body
-            )
-            {
-                // Same disk twice in a cell: only if r > L/2, merge
-                m.entries.back().eps += h.eps;
-            }
-            else
-            {
-                m.entries.push_back({h.body, h.eps, h.rx, h.ry});
-                ++c.count;
-            }
+            // The same disk twice (two periodic images of a disk wider
+            // than period - 1 cell) stays two entries, each with its own
+            // lever arm; such cells take the generic path
+            m.entries.push_back({h.body, h.eps, h.rx, h.ry});
+            ++c.count;
             c.eps += h.eps;
         }
         c.eps = std::min(1.0, c.eps);

@@ -11,7 +11,10 @@
 
     Periodic images: cell indices are wrapped in every periodic direction,
     so a disk crossing the top edge covers the bottom cells with the same
-    exact areas.  In a non-periodic direction the disk must lie inside.
+    exact areas.  In a non-periodic direction the disk must lie inside.  A
+    disk narrower than the period but wider than period - 1 cell can meet
+    a cell through both of its images: the cell then holds one entry per
+    image (its own area and lever arm), like a cell shared by two disks.
 
     Two disks in one cell (rule, as waLBerla's PSM): each disk b keeps its
     own fraction eps_b; the cell's total eps = min(1, sum_b eps_b); the

@@ -452,10 +452,17 @@ void checkParticles(const CaseConfig& c, std::vector<std::string>& errors,
                 " within 2 cells of the inlet/outlet)")
             );
         }
-        if (2.0 * rh > 0.5 * std::min(perX ? c.lengthX : inf,
-                                      perY ? c.lengthY : inf))
+        // A disk must not overlap its own periodic image
+        const double period = std::min(perX ? c.lengthX : inf,
+                                       perY ? c.lengthY : inf);
+        if (2.0 * rh >= period)
         {
-            errors.push_back(id.str() + " is wider than half the period");
+            errors.push_back
+            (
+                id.str() + " is not narrower than the period ("
+              + std::to_string(2.0 * rh) + " >= "
+              + std::to_string(period) + " m)"
+            );
         }
         for (std::size_t o = p + 1; o < c.particles.size(); ++o)
         {

@@ -26,11 +26,15 @@
                 [m] (0) } (particles/RandomPacking.hpp), hydrodynamicFactor
                 in (0, 1] (1; the seed's packings use 0.85), allowOverlap
                 (false)
-    lattice     collision BGK|TRT (TRT), magicParameter (3/16), kernel
+    lattice     collision BGK|TRT (TRT), magicParameter (0.01: the IMB's
+                accuracy, collision/relaxation.hpp; 3/16 makes bounce-back
+                walls exact for Poiseuille flow), kernel
                 AA|pull (AA: in place, the fast one; pull: two lattices;
                 same results, Simulation.hpp), tau
                 (chosen by the rule of UnitConverter.hpp unless given),
-                tauMax (1), maxDensityVariation (0.01), maxMach (0.1),
+                tauMax (1; the IMB's drag error grows with tau: 0.6 keeps
+                it within 0.4 % at d/h = 20, validation/squareArray),
+                maxDensityVariation (0.01), maxMach (0.1),
                 velocityEstimate [m/s] (0: none)
     run         maxSteps R, checkInterval (100), steadyWindow (5),
                 steadyTolerance (1e-6), progressInterval (1000; 0 = quiet),
@@ -43,6 +47,8 @@
     Example: tutorials/lbmImb2D/seedSample/case.json
 \*---------------------------------------------------------------------------*/
 #pragma once
+
+#include "collision/relaxation.hpp"
 
 #include <optional>
 #include <stdexcept>
@@ -91,7 +97,7 @@ struct CaseConfig
     std::vector<ParticleInput> particles;
     // lattice
     std::string collision = "TRT";
-    double magicParameter = 3.0 / 16.0;
+    double magicParameter = defaultMagicParameter;
     std::string kernel = "AA";
     std::optional<double> tau;
     double tauMax = 1.0;
