@@ -151,3 +151,28 @@ TEST(SolidMap, twoDisksInOneCellKeepOwnFractionsTotalCapped)
     for (const SolidCell& c : m.cells) { total += c.eps; }
     EXPECT_LT(total, M_PI * 25 - 0.1);
 }
+
+TEST(SolidMap, bothImagesOfADiskWiderThanPeriodMinusOneCell)
+{
+    // Period 10, disk 9.6 wide: the cells at its far edges meet both of its
+    // periodic images.  Each image is its own entry, with the lever arm to
+    // that image (within r + one cell diagonal), and the areas still sum
+    // to pi r^2
+    const Grid g{10, 10};
+    Disk d;
+    d.x = 5.3; d.y = 5.1; d.r = 4.8;
+    const SolidMap m = buildSolidMap(g, {d}, true, true);
+    EXPECT_NEAR(sumEps(m, 0) / (M_PI * d.r * d.r), 1.0, 1e-12);
+    int twice = 0;
+    for (const SolidCell& c : m.cells)
+    {
+        if (c.count == 2) { ++twice; }
+        for (int e = c.first; e < c.first + c.count; ++e)
+        {
+            const SolidEntry& en = m.entries[e];
+            EXPECT_EQ(en.body, 0);
+            EXPECT_LE(std::hypot(en.rx, en.ry), d.r + M_SQRT1_2 + 1e-12);
+        }
+    }
+    EXPECT_GT(twice, 0);
+}

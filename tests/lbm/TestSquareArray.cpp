@@ -22,6 +22,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 using namespace lbm;
 
@@ -111,22 +112,31 @@ TEST(SquareArray, galileanInvariance)
     // Faster passages through the cells: Re 0.5 (both runs alike)
     s.Re = 0.5;
     s.tol = 1e-6;
-    const double fixed = squareArrayDrag(s).Fstar;
+    const SquareArrayResult fixedRun = squareArrayDrag(s);
+    EXPECT_TRUE(fixedRun.converged);
     s.translate = true;
     const SquareArrayResult moving = squareArrayDrag(s);
     EXPECT_TRUE(moving.converged);
+    const double fixed = fixedRun.Fstar;
     RecordProperty("moving_over_fixed", std::to_string(moving.Fstar / fixed));
     EXPECT_NEAR(moving.Fstar / fixed, 1.0, 1e-3);
 }
 
 TEST(SquareArray, diskWiderThanHalfThePeriod)
 {
-    SquareArraySetup s;
-    s.L = 32;
-    s.c = 0.3;      // d = 0.62 L
-    s.lattice.tau = 0.6;
-    const double one = squareArrayDrag(s).Fstar;
-    s.perSide = 2;  // d = 0.31 of the box
-    const double four = squareArrayDrag(s).Fstar;
-    EXPECT_NEAR(four / one, 1.0, 1e-6);
+    // One disk per period against a 2 x 2 supercell of it: c = 0.3 (d =
+    // 0.62 L) and c = 0.72 (d = 0.96 L; cells meeting both images of one
+    // disk: TestSolidFraction)
+    for (auto [L, c] : {std::pair{32, 0.3}, std::pair{20, 0.72}})
+    {
+        SquareArraySetup s;
+        s.L = L;
+        s.c = c;
+        s.lattice.tau = 0.6;
+        const SquareArrayResult one = squareArrayDrag(s);
+        s.perSide = 2;
+        const SquareArrayResult four = squareArrayDrag(s);
+        EXPECT_TRUE(one.converged && four.converged);
+        EXPECT_NEAR(four.Fstar / one.Fstar, 1.0, 1e-6) << "c = " << c;
+    }
 }

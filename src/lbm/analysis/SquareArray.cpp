@@ -1,6 +1,7 @@
 // Periodic square array of disks in creeping flow (SquareArray.hpp)
 #include "analysis/SquareArray.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,6 +46,10 @@ SquareArrayResult squareArrayDrag(const SquareArraySetup& s)
     if (!(s.c > 0.0 && s.c < M_PI / 4.0))
     {
         throw std::invalid_argument("solid fraction must be in (0, pi/4)");
+    }
+    if (s.perSide < 1 || s.L < 4)
+    {
+        throw std::invalid_argument("need perSide >= 1 and L >= 4 cells");
     }
     const int n = s.perSide;
     const double a = s.L * std::sqrt(s.c / M_PI);
@@ -120,6 +125,15 @@ SquareArrayResult squareArrayDrag(const SquareArraySetup& s)
         if (std::abs(r.Fstar - prev) < s.tol * std::abs(r.Fstar))
         {
             r.converged = true;
+            if (!s.translate)
+            {
+                // Column of nodes nearest the line midway between disks
+                sim.step(true);
+                const double xGap = disks[0].x - 0.5 * s.L;
+                const int col = static_cast<int>(std::floor(
+                    xGap - ls.grid.nx * std::floor(xGap / ls.grid.nx)));
+                r.FstarGap = F / (nu * sim.columnFlux(col));
+            }
             return r;
         }
         prev = r.Fstar;

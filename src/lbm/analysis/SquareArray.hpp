@@ -9,7 +9,10 @@
     Result: the dimensionless drag F* = F / (mu U) of Sangani & Acrivos,
     Int. J. Multiphase Flow 8 (1982) 193, Table 1, with F the force on one
     disk per unit length and U the superficial velocity relative to the
-    disks (mean fluid momentum over the whole period area).
+    disks: the exact discrete mass flux (the same through every plane at
+    steady state, linkFlux; lbmImb2D's outlet velocity).  FstarGap is F*
+    from Guo's half-force velocity on the fluid column midway between
+    disks, an independent measure of U (the two agree to about 1e-5).
 
     Galilean check: with translate = true the disks move at -W through
     the lattice (positions advanced every step, solid fractions
@@ -48,6 +51,8 @@ struct SquareArraySetup
 struct SquareArrayResult
 {
     double Fstar = 0.0;
+    //- F* from Guo's velocity on the mid-gap column (fixed arrays)
+    double FstarGap = 0.0;
     //- Superficial velocity (lattice units) and disk diameter in cells
     double U = 0.0;
     double dCells = 0.0;
