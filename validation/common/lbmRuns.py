@@ -41,6 +41,12 @@ LAWS = [
 ]
 
 
+# TRT magic parameter of every run (src/lbm/collision/relaxation.hpp) and
+# the largest relaxation time (validation/squareArray/README.md)
+MAGIC = 0.01
+TAU_MAX = 0.6
+
+
 def fail(prog, msg, code=1):
     print('%s: error: %s' % (prog, msg), file=sys.stderr)
     sys.exit(code)
@@ -54,22 +60,27 @@ def tool(binDir, name, prog):
 
 
 def caseDict(gradient, packing, spacing, outDir, maxSteps, length=LENGTH, height=HEIGHT,
-             hydro=HYDRO):
-    """lbmImb2D case (keys: applications/solvers/lbmImb2D, src/lbm/io/CaseConfig)."""
-    return {
+             hydro=HYDRO, tau=None):
+    """lbmImb2D case (keys: applications/solvers/lbmImb2D, src/lbm/io/CaseConfig);
+    tau: fixed relaxation time instead of the solver's rule."""
+    case = {
         'domain': {'lengthX': length, 'lengthY': height, 'spacing': spacing,
                    'boundaryX': 'pressure', 'boundaryY': 'periodic'},
         'fluid': {'density': RHO, 'kinematicViscosity': NU},
         'flow': {'hydraulicGradient': gradient, 'gravity': G},
         'particles': {'file': packing, 'hydrodynamicFactor': hydro},
-        # TRT with Lambda = 3/16: wall positions independent of tau; tau and
-        # dt chosen by the solver from the density-variation bound
-        'lattice': {'collision': 'TRT', 'magicParameter': 0.1875,
-                    'maxDensityVariation': 0.01, 'tauMax': 1.0},
+        # TRT with the solver's default Lambda; tau and dt chosen by the
+        # solver from the density-variation bound, tau at most 0.6: the
+        # IMB's drag error grows with tau (validation/squareArray)
+        'lattice': {'collision': 'TRT', 'magicParameter': MAGIC,
+                    'maxDensityVariation': 0.01, 'tauMax': TAU_MAX},
         'run': {'maxSteps': maxSteps, 'checkInterval': 100, 'steadyWindow': 10,
                 'steadyTolerance': 1e-5, 'progressInterval': 5000},
         'output': {'directory': outDir, 'hdf5': False},
     }
+    if tau is not None:
+        case['lattice']['tau'] = tau
+    return case
 
 
 def runCase(lbm, case, runDir, label, prog, resume=False, average=True):
@@ -209,7 +220,10 @@ def fitDrag(dragFit, states, lbmDrag, workDir, prog):
             w.writerow([repr(st['eps']), repr(st['d']), RHO, MU, repr(st['U']),
                         repr(lbmDrag[st['key']] / st['N'])])
     coeffs = os.path.join(workDir, 'powerLawCoeffs')
-    r = subprocess.run([dragFit, 'csv', '-i', inp, '-o', coeffs], capture_output=True, text=True)
+    # Run in workDir with relative names: the printout goes into reports,
+    # which must not carry this machine's paths
+    r = subprocess.run([os.path.abspath(dragFit), 'csv', '-i', os.path.basename(inp), '-o',
+                        os.path.basename(coeffs)], capture_output=True, text=True, cwd=workDir)
     if r.returncode != 0:
         fail(prog, 'dragFit failed: ' + r.stderr.strip())
     return r.stdout, coeffs
@@ -246,13 +260,15 @@ def publish(tmp, outDir):
     os.rename(tmp, outDir)
 
 
-def verdict(what, errors, tolerance, wall, outDir, unit='runs', labels=None):
+def verdict(what, errors, tolerance, wall, outDir, unit='runs', labels=None,
+            measure='F/(A dP)'):
     """Print the force-balance verdict (labels: names of the runs, the
-    worst one is printed); exit code 0 (pass) or 3 (fail, or a NaN)."""
+    worst one is printed; measure: what the errors are relative to); exit
+    code 0 (pass) or 3 (fail, or a NaN)."""
     k = max(range(len(errors)), key=lambda n: abs(errors[n]))
     ok = all(abs(e) <= tolerance for e in errors)   # a NaN fails
-    print('%s: %d %s in %.0f s; worst |F/(A dP) - 1| = %.3f %%%s; %s'
-          % (what, len(errors), unit, wall, 100 * abs(errors[k]),
+    print('%s: %d %s in %.0f s; worst |%s - 1| = %.3f %%%s; %s'
+          % (what, len(errors), unit, wall, measure, 100 * abs(errors[k]),
              ' (sample %s)' % labels[k] if labels else '',
              'PASS' if ok else 'FAIL (tolerance %.2f %%)' % (100 * tolerance)))
     print('Results: ' + outDir)

@@ -56,7 +56,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     ap.add_argument('--spacing', type=float, default=None, help='lattice spacing [m] (default 1e-4)')
     ap.add_argument('--quick', action='store_true')
-    ap.add_argument('--max-steps', type=int, default=40000)
+    ap.add_argument('--max-steps', type=int, default=150000)
     ap.add_argument('--tolerance', type=float, default=0.01)
     ap.add_argument('--out', default=None)
     ap.add_argument('--resume', action='store_true',
