@@ -8,8 +8,7 @@
 
     Default Lambda = 0.01 (the BGK value at tau = 0.6): the Noble-Torczynski
     weighting of Eq. 15 was derived for BGK, and its drag error grows with
-    Lambda of the fluid around the disks (about -3 % at 3/16 against -0.4 %
-    at 0.01 on a square array at d/h = 20, tau = 0.6: validation/squareArray).
+    Lambda of the fluid around the disks (measured in validation/squareArray).
     A fixed Lambda still makes steady solutions independent of tau.
 \*---------------------------------------------------------------------------*/
 #pragma once

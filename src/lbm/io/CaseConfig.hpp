@@ -32,8 +32,8 @@
                 AA|pull (AA: in place, the fast one; pull: two lattices;
                 same results, Simulation.hpp), tau
                 (chosen by the rule of UnitConverter.hpp unless given),
-                tauMax (1; the IMB's drag error grows with tau: 0.6 keeps
-                it within 0.4 % at d/h = 20, validation/squareArray),
+                tauMax (1; the IMB's drag error grows with tau: 0.6 for
+                accurate drag, validation/squareArray),
                 maxDensityVariation (0.01), maxMach (0.1),
                 velocityEstimate [m/s] (0: none)
     run         maxSteps R, checkInterval (100), steadyWindow (5),
