@@ -256,7 +256,7 @@ inline DragResult beetstra(const FlowState& s)
     Di Felice, R. (1994). Int. J. Multiphase Flow 20(1):153-159, Eqs. 3, 11.
 
     seedPaperEvaluation: the evaluation printed in the seed paper's Table 1
-    (Zhang et al., 2D DEM-LBM-IMB study; see shared/reference/README.md):
+    (Zhang et al., 2D DEM-LBM-IMB study; see validation/seedTable1/README.md):
     Cd = (0.63 + 4.8/Re)^2 (square root missing), Re = rho w d/mu on the
     interstitial w, force 1/8 Cd rho pi d^2 w^2 alphaF^(1-chi).
     Off by default; for reproducing the paper only.

@@ -4,7 +4,7 @@
     framework-free; used by dragCalc, dragFit and the tests)
 
 Description
-    Conventions recovered from the table (shared/reference/README.md):
+    Conventions recovered from the table (validation/seedTable1/README.md):
       N       particles per packing, from (porosity label, d): d = 2 mm
               0.53 0.70 0.80 0.90 -> 332 215 144 70; d = 1, 3, 4 mm -> 570,
               63, 35 (the only counts consistent with the table)

@@ -328,7 +328,7 @@ TEST(DiFelice, matchesHandCalculation_P1P2P3)
 
 TEST(DiFelice, seedPaperEvaluation_matchesHandCalculation_P1P2P3)
 {
-    // Seed paper's Table 1 evaluation, recovered in shared/reference/README.md:
+    // Seed paper's Table 1 evaluation, recovered in validation/seedTable1/README.md:
     // F = 1/8 Cd rho pi d^2 w^2 eps^(1-chi), Cd = (0.63 + 4.8/Re)^2 (no sqrt),
     // Re = rho d w/mu (interstitial)
     const corr::DiFeliceCoeffs seed{true};

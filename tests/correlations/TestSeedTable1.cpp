@@ -1,10 +1,10 @@
 /*---------------------------------------------------------------------------*\
     TestSeedTable1.cpp -- reproduces the analytic and Di Felice columns of
-    Table 1 of the seed paper (shared/seed/, transcribed to
-    shared/reference/table1.csv; conventions in shared/reference/README.md).
+    Table 1 of the seed paper (validation/seedTable1/README.md, transcribed to
+    validation/seedTable1/table1.csv; conventions in validation/seedTable1/README.md).
 
     Read at run time from validation/seedTable1/table1.csv, the repository copy of
-    shared/reference/table1.csv (the tests run in the
+    validation/seedTable1/table1.csv (the tests run in the
     repository root).  A missing file is a FAILURE, not a skip.
 
     Setup (README): domain L x H = 0.08 m x 0.02 m, unit depth; water

@@ -4,7 +4,7 @@
     seed paper's Table 1 packings, CSV round trip, CLI exit codes.
 
     Porosity reference: the seed's convention eps_h = 1 - N pi (0.85 d)^2/4
-    / (L H) (../shared/reference/README.md), which gives 0.52902, 0.69500,
+    / (L H) (validation/seedTable1/README.md), which gives 0.52902, 0.69500,
     0.79572, 0.90070 for 332, 215, 144, 70 disks of 2 mm in 8 x 2 cm.
 \*---------------------------------------------------------------------------*/
 
@@ -332,7 +332,7 @@ TEST(DemPack, exitCodesAndMessages)
 // --seed-table1 leaves a 0.3 mm gap at both x ends, so that the LBM's
 // pressure inlet/outlet (which wants >= 2 cells of 0.1 mm of fluid before a
 // hydrodynamic disk) accepts the packings, and still reports the seed's
-// porosity over the whole 8 x 2 cm box (shared/reference/README.md: 0.52902)
+// porosity over the whole 8 x 2 cm box (validation/seedTable1/README.md: 0.52902)
 TEST(DemPack, seedTable1PackingsKeepClearOfTheEnds)
 {
     const TempDir tmp;

@@ -1,7 +1,7 @@
 # Tests of dragCalc: unit tests of its pure parts (CSV reader, Table 1
 # conventions) and end-to-end tests that run the built binary.
 set(dragCalcDir ${CMAKE_SOURCE_DIR}/applications/utilities/dragCalc)
-# The seed paper's Table 1 (repository copy of shared/reference/table1.csv)
+# The seed paper's Table 1 (validation/seedTable1/table1.csv)
 set(table1Csv ${CMAKE_SOURCE_DIR}/validation/seedTable1/table1.csv)
 
 add_executable(TestDragCalcUnits TestCsvReader.cpp)

@@ -142,7 +142,7 @@ TEST(Table1, particleCounts_fromPorosityLabelAndDiameter)
 
 TEST(Table1, porosities_matchReferenceReadme)
 {
-    // shared/reference/README.md: 0.52902, 0.69500, 0.79572, 0.90070
+    // validation/seedTable1/README.md: 0.52902, 0.69500, 0.79572, 0.90070
     const double dh = 0.85*0.002;
     EXPECT_NEAR(table1Porosity(332, dh), 0.52902, 5e-6);
     EXPECT_NEAR(table1Porosity(215, dh), 0.69500, 5e-6);

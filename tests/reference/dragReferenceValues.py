@@ -75,7 +75,7 @@ def diFelice(eps, w, d, rho, mu):
     return Cd*0.5*rho*U*U*pi*d*d/4*eps**(-chi)
 
 def diFeliceSeed(eps, w, d, rho, mu):
-    # seed paper's Table 1 evaluation (shared/reference/README.md): Cd = (0.63+4.8/Re)^2, Re = rho d w/mu (interstitial),
+    # seed paper's Table 1 evaluation (validation/seedTable1/README.md): Cd = (0.63+4.8/Re)^2, Re = rho d w/mu (interstitial),
     # F = 1/8 Cd rho pi d^2 w^2 eps^(1-chi)
     Re = rho*d*w/mu
     chi = 3.7 - 0.65*math.exp(-(1.5-math.log10(Re))**2/2)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Independent check of the seed paper's Table 1 (validation/seedTable1/table1.csv),
-written from the conventions in ../shared/reference/README.md, not from the C++.
+written from the conventions in validation/seedTable1/README.md, not from the C++.
 The findings asserted in tests/correlations/TestSeedTable1.cpp come from this script.
 Run from the repository root:  python3 tests/reference/seedTable1Check.py
 

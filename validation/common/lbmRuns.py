@@ -14,7 +14,7 @@ import time
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..'))
 
-# Seed paper, Sec. 4 (shared/reference/README.md)
+# Seed paper, Sec. 4 (validation/seedTable1/README.md)
 LENGTH, HEIGHT = 0.08, 0.02          # m
 RHO, NU, G = 1000.0, 1e-6, 9.81      # kg/m3, m2/s, m/s2
 MU = RHO * NU

@@ -830,7 +830,7 @@ int main(int argc, char** argv)
     (
         "table1", "every law on the seed paper's Table 1 packings, against the paper's LBM drag"
     );
-    table1->add_option("-i,--input", to.input, "Table 1 CSV (default: validation/seedTable1/table1.csv, a copy of shared/reference/table1.csv)")
+    table1->add_option("-i,--input", to.input, "Table 1 CSV (default: validation/seedTable1/table1.csv)")
         ->capture_default_str();
     table1->add_option("--hydrodynamic-factor", to.factor, "d_h/d used for porosity and the laws")
         ->check(CLI::Range(1e-3, 1.0))->capture_default_str();

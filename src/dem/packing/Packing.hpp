@@ -24,7 +24,7 @@ Description
         non-periodic sides) and settle until at rest.
 
     Porosity can be computed on a hydrodynamic diameter d_h = f d (the
-    seed's convention f = 0.85, ../shared/reference/README.md):
+    seed's convention f = 0.85, validation/seedTable1/README.md):
         eps_h = 1 - sum(pi (f d)^2 / 4) / A.
     Given a target porosity and a diameter the count is N = round(...);
     given a target porosity and a count the diameter is solved exactly.

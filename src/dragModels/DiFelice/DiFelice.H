@@ -21,7 +21,7 @@ Description
     (1/2 rho U^2 pi d^2/4 C_D alphaF^-chi on the superficial U = alphaF w).
 
     seedPaperEvaluation (default false) reproduces the evaluation printed in
-    the seed paper's Table 1 (2D DEM-LBM-IMB study, shared/reference/): the
+    the seed paper's Table 1 (2D DEM-LBM-IMB study, validation/seedTable1/README.md): the
     square root is missing, C_D = (0.63 + 4.8/Re)^2, with Re = rho w d/mu on
     the interstitial w and F = 1/8 C_D rho pi d^2 alphaF^(1-chi) w^2.  Use it
     only to reproduce the paper; it has no zero-slip limit (F(0) = 0 is

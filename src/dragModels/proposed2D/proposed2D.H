@@ -23,7 +23,7 @@ Description
 
     Reference:
     \verbatim
-    The seed paper (shared/seed/): Revisiting the empirical particle-fluid
+    The seed paper (validation/seedTable1/README.md): Revisiting the empirical particle-fluid
     coupling model used in DEM-CFD by high-resolution DEM-LBM-IMB
     simulations: a 2D perspective. Eq. 22-23.
     \endverbatim

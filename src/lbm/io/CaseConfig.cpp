@@ -703,7 +703,7 @@ CaseConfig parseCase(const std::string& jsonText,
                 else
                 {
                     // Porosity with the hydrodynamic diameter (seed
-                    // convention, ../shared/reference/README.md)
+                    // convention, validation/seedTable1/README.md)
                     const double dh = c.hydrodynamicFactor * ri.diameter;
                     ri.count = std::lround
                     (
