@@ -17,7 +17,8 @@ enable_testing()
 find_package(OpenMP)
 
 add_subdirectory(src/correlations)
-add_subdirectory(src/tabular)
+add_subdirectory(src/io)
+add_subdirectory(src/seedTable1)
 # Framework-free libraries and their executables, as they land
 foreach(dir src/lbm src/dem applications/solvers/lbmImb2D applications/utilities/demPack)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -6,14 +6,14 @@ set(table1Csv ${CMAKE_SOURCE_DIR}/validation/seedTable1/table1.csv)
 
 add_executable(TestDragCalcUnits TestCsvReader.cpp)
 target_include_directories(TestDragCalcUnits PRIVATE ${dragCalcDir})
-target_link_libraries(TestDragCalcUnits PRIVATE correlations tabular GTest::gtest_main)
+target_link_libraries(TestDragCalcUnits PRIVATE correlations seedTable1 GTest::gtest_main)
 target_compile_definitions(TestDragCalcUnits PRIVATE TABLE1_CSV="${table1Csv}")
 gtest_discover_tests(TestDragCalcUnits
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} TEST_PREFIX dragCalc.)
 
 add_executable(TestDragCalcCli TestDragCalcCli.cpp)
 target_include_directories(TestDragCalcCli PRIVATE ${dragCalcDir})
-target_link_libraries(TestDragCalcCli PRIVATE correlations tabular GTest::gtest_main)
+target_link_libraries(TestDragCalcCli PRIVATE correlations seedTable1 GTest::gtest_main)
 target_compile_definitions(TestDragCalcCli PRIVATE
     DRAGCALC_BIN="$<TARGET_FILE:dragCalc>"
     DRAGCALC_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/fixtures"

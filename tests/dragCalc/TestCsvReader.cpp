@@ -13,7 +13,7 @@
 #include <sstream>
 
 using namespace dragCalc;
-using namespace tabular;
+using namespace io;
 using namespace seed;
 
 namespace

@@ -124,7 +124,7 @@ protected:
 //- Last n cells of the line-th line (0 = header) of CSV text
 std::vector<std::string> lastCells(const std::string& text, std::size_t line, std::size_t n)
 {
-    const tabular::CsvTable t = tabular::parseCsv(text);
+    const io::CsvTable t = io::parseCsv(text);
     const auto& cells = line == 0 ? t.header : t.rows.at(line - 1);
     return std::vector<std::string>(cells.end() - n, cells.end());
 }
@@ -257,7 +257,7 @@ TEST_F(DragCalcCli, point_invalidValue_exit1_namesQuantity)
 TEST_F(DragCalcCli, csv_resultsEqualPointResults_everyLawBothDimensions)
 {
     copyFixture("states.csv", "in.csv");
-    const tabular::CsvTable in = tabular::parseCsv(slurp(dir_/"in.csv"));
+    const io::CsvTable in = io::parseCsv(slurp(dir_/"in.csv"));
     for (const auto& law : corr::dragLawNames())
     {
         for (const std::string dim : {"native", "2D"})
@@ -266,7 +266,7 @@ TEST_F(DragCalcCli, csv_resultsEqualPointResults_everyLawBothDimensions)
             const RunResult c = run("csv " + opts + " -i in.csv -o out.csv");
             ASSERT_EQ(c.code, 0) << opts << ": " << c.err;
             const std::string out = slurp(dir_/"out.csv");
-            const tabular::CsvTable t = tabular::parseCsv(out);
+            const io::CsvTable t = io::parseCsv(out);
             ASSERT_EQ(t.rows.size(), in.rows.size());
             EXPECT_EQ(lastCells(out, 0, 6),
                       (std::vector<std::string>{"geometry", "Re", "Cd", "CdEff", "K", "force"}));
@@ -294,7 +294,7 @@ TEST_F(DragCalcCli, csv_resultsEqualPointResults_everyLawBothDimensions)
 TEST_F(DragCalcCli, csv_superficialEqualsInterstitial)
 {
     copyFixture("states.csv", "in.csv");
-    const tabular::CsvTable in = tabular::parseCsv(slurp(dir_/"in.csv"));
+    const io::CsvTable in = io::parseCsv(slurp(dir_/"in.csv"));
     // Same states with U = alphaF u
     std::string sup = "label,alphaF,d,u_superficial,rho,mu\n";
     for (const auto& row : in.rows)
@@ -308,8 +308,8 @@ TEST_F(DragCalcCli, csv_superficialEqualsInterstitial)
     {
         ASSERT_EQ(run("csv -m " + law + " -i in.csv -o a.csv").code, 0);
         ASSERT_EQ(run("csv -m " + law + " -i sup.csv -o b.csv").code, 0);
-        const tabular::CsvTable a = tabular::parseCsv(slurp(dir_/"a.csv"));
-        const tabular::CsvTable b = tabular::parseCsv(slurp(dir_/"b.csv"));
+        const io::CsvTable a = io::parseCsv(slurp(dir_/"a.csv"));
+        const io::CsvTable b = io::parseCsv(slurp(dir_/"b.csv"));
         ASSERT_EQ(a.rows.size(), b.rows.size());
         for (std::size_t k = 0; k < a.rows.size(); ++k)
         {
@@ -336,7 +336,7 @@ TEST_F(DragCalcCli, csv_outputToStdout)
     copyFixture("states.csv", "in.csv");
     const RunResult r = run("csv -m KochHill -i in.csv -o -");
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(tabular::parseCsv(r.out).rows.size(), 4u);
+    EXPECT_EQ(io::parseCsv(r.out).rows.size(), 4u);
     EXPECT_EQ(files(), (std::vector<std::string>{"in.csv"}));
 }
 
@@ -345,7 +345,7 @@ TEST_F(DragCalcCli, csv_overwritesExistingOutputOnSuccess)
     copyFixture("states.csv", "in.csv");
     spit(dir_/"out.csv", "old\n");
     ASSERT_EQ(run("csv -m Ergun -i in.csv -o out.csv").code, 0);
-    EXPECT_EQ(tabular::parseCsv(slurp(dir_/"out.csv")).rows.size(), 4u);
+    EXPECT_EQ(io::parseCsv(slurp(dir_/"out.csv")).rows.size(), 4u);
     EXPECT_EQ(files(), (std::vector<std::string>{"in.csv", "out.csv"}));
 }
 
@@ -413,7 +413,7 @@ TEST_F(DragCalcCli, table1_printsEveryLaw_andWritesCsv)
         EXPECT_LE(line.size(), 120u) << line;
     }
 
-    const tabular::CsvTable t = tabular::parseCsv(slurp(dir_/"t1.csv"));
+    const io::CsvTable t = io::parseCsv(slurp(dir_/"t1.csv"));
     EXPECT_EQ(t.rows.size(), 30u);
     EXPECT_TRUE(t.column("proposed2D_ratio_lbm"));
     EXPECT_TRUE(t.column("DiFelice_seedPaper_ratio_paper"));

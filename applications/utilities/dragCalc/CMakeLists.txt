@@ -2,6 +2,6 @@
 find_package(CLI11 CONFIG REQUIRED)
 
 add_executable(dragCalc dragCalc.cpp)
-target_link_libraries(dragCalc PRIVATE correlations tabular CLI11::CLI11)
+target_link_libraries(dragCalc PRIVATE correlations seedTable1 CLI11::CLI11)
 # The tests include table1.hpp and dragCalcCore.hpp from here
 target_include_directories(dragCalc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

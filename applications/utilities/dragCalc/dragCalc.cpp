@@ -29,7 +29,7 @@ Description
 #include <vector>
 
 using namespace dragCalc;
-using namespace tabular;
+using namespace io;
 using namespace seed;
 
 namespace

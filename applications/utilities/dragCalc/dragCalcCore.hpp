@@ -8,7 +8,7 @@ Description
     are then identical to the last digit, which the tests check):
       evaluate()      one law, one state, native geometry or on a 2D disk
       formatNumber()  %.10g, with fixed spellings for NaN and inf
-    (AtomicOutput, the all-or-nothing output file, is in src/tabular.)
+    (AtomicOutput, the all-or-nothing output file, is in src/io.)
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -30,7 +30,7 @@ Description
 namespace dragCalc
 {
 
-using tabular::AtomicOutput;
+using io::AtomicOutput;
 
 //- Exit codes, documented in --help and README.md
 enum ExitCode : int

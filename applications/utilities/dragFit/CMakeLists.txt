@@ -8,4 +8,4 @@ target_include_directories(powerLawFit INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(powerLawFit INTERFACE Eigen3::Eigen Boost::headers)
 
 add_executable(dragFit dragFit.cpp)
-target_link_libraries(dragFit PRIVATE powerLawFit tabular CLI11::CLI11)
+target_link_libraries(dragFit PRIVATE powerLawFit seedTable1 CLI11::CLI11)

@@ -54,13 +54,13 @@ std::string readFile(const std::string& path)
     return ss.str();
 }
 
-tabular::CsvTable readTable(const std::string& path)
+io::CsvTable readTable(const std::string& path)
 {
     try
     {
-        return tabular::parseCsv(readFile(path));
+        return io::parseCsv(readFile(path));
     }
-    catch (const tabular::CsvError& e)
+    catch (const io::CsvError& e)
     {
         throw InputError(path + ":" + std::to_string(e.line()) + ": " + e.what());
     }
@@ -75,13 +75,13 @@ FitPoint point(double alphaF, double u, double d, double rho, double mu, double 
 //- The seed's Table 1: per-particle LBM drag on each packing
 std::vector<FitPoint> table1Points(const std::string& path, const std::string& diameter)
 {
-    const tabular::CsvTable t = readTable(path);
+    const io::CsvTable t = readTable(path);
     std::vector<seed::Table1Row> rows;
     try
     {
         rows = seed::readTable1(t);
     }
-    catch (const tabular::CsvError& e)
+    catch (const io::CsvError& e)
     {
         throw InputError(path + ":" + std::to_string(e.line()) + ": " + e.what());
     }
@@ -99,7 +99,7 @@ std::vector<FitPoint> table1Points(const std::string& path, const std::string& d
 //- Generic CSV of resolved data
 std::vector<FitPoint> csvPoints(const std::string& path)
 {
-    const tabular::CsvTable t = readTable(path);
+    const io::CsvTable t = readTable(path);
     auto col = [&](const char* name) -> std::optional<std::size_t> { return t.column(name); };
     for (const char* name : {"alphaF", "d", "rho", "mu", "force"})
     {
@@ -130,9 +130,9 @@ std::vector<FitPoint> csvPoints(const std::string& path)
             double v = 0;
             try
             {
-                v = tabular::cellNumber(t, k, c);
+                v = io::cellNumber(t, k, c);
             }
-            catch (const tabular::CsvError& e)
+            catch (const io::CsvError& e)
             {
                 throw InputError(at + e.what());
             }
@@ -315,7 +315,7 @@ int main(int argc, char** argv)
                     " write the fixed-c fit instead (--write fixed)"
                 );
             }
-            tabular::AtomicOutput out(output);
+            io::AtomicOutput out(output);
             out.write(coeffsDictionary(chosen, input));
             out.commit();
             if (output != "-")

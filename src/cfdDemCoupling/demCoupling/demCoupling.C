@@ -150,7 +150,7 @@ void Foam::demCoupling::readParticles(const dictionary& pDict)
     ss << is.rdbuf();
     try
     {
-        const tabular::CsvTable t = tabular::parseCsv(ss.str());
+        const io::CsvTable t = io::parseCsv(ss.str());
         const auto cx = t.column("x");
         const auto cy = t.column("y");
         const auto cd = t.column("d");
@@ -173,7 +173,7 @@ void Foam::demCoupling::readParticles(const dictionary& pDict)
             const double om = com ? cellNumber(t, k, *com) : 0.0;
             if (!(d > 0))
             {
-                throw tabular::CsvError
+                throw io::CsvError
                 (
                     t.rowLines[k], "d must be > 0, got " + std::to_string(d)
                 );
@@ -181,7 +181,7 @@ void Foam::demCoupling::readParticles(const dictionary& pDict)
             sim_.particles.add(x, d, rhoS, 0, v, om);
         }
     }
-    catch (const tabular::CsvError& e)
+    catch (const io::CsvError& e)
     {
         FatalIOErrorInFunction(pDict)
             << "entry file: " << file << ": line " << label(e.line()) << ": "

@@ -20,7 +20,7 @@ Description
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace tabular
+namespace io
 {
 
 //- Output file written atomically (or stdout for path "-")
@@ -119,4 +119,4 @@ private:
     FILE* file_ = nullptr;
 };
 
-} // namespace tabular
+} // namespace io

@@ -28,7 +28,7 @@ Description
 #include <string>
 #include <vector>
 
-namespace tabular
+namespace io
 {
 
 //- A CSV input error at a line of the file
@@ -223,4 +223,4 @@ inline double cellNumber(const CsvTable& t, std::size_t k, std::size_t c)
     return *v;
 }
 
-} // namespace tabular
+} // namespace io

@@ -27,7 +27,7 @@ Description
 namespace seed
 {
 
-using namespace tabular;
+using namespace io;
 
 
 struct Table1Setup
