@@ -8,6 +8,13 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(lbmImb STATIC
     Simulation.cpp
+    collision/CollisionChoice.cpp
+    streaming/Sweep.cpp
+    streaming/Segments.cpp
+    streaming/AaLayout.cpp
+    streaming/SplitStep.cpp
+    analysis/Diagnostics.cpp
+    io/Checkpoint.cpp
     CaseRunner.cpp
     imb/SolidFraction.cpp
     io/UnitConverter.cpp

@@ -54,8 +54,7 @@
     this code): mass and momentum are conserved globally to round-off, but
     in a steady flow past fixed disks a little mass keeps migrating into
     the fully covered interior cells, at a constant rate proportional to
-    u^2 (relative 1.7e-7 of the interior mass per step at u ~ 0.013, TRT
-    tau 0.78).  Forces are unaffected at steady state (the balance holds);
+    u^2.  Forces are unaffected at steady state (the balance holds);
     u = j/rho outside drifts by the same relative amount as the outside
     density, so steady-state checks should monitor mass fluxes and forces,
     as CaseRunner does.
@@ -63,8 +62,7 @@
 #pragma once
 
 #include "boundary/Boundaries.hpp"
-#include "collision/Bgk.hpp"
-#include "collision/Trt.hpp"
+#include "collision/CollisionChoice.hpp"
 #include "field/Grid.hpp"
 #include "field/PdfField.hpp"
 #include "imb/SolidFraction.hpp"
@@ -72,7 +70,6 @@
 #include "streaming/FluidKernel.hpp"
 
 #include <string>
-#include <variant>
 #include <vector>
 
 namespace lbm
@@ -121,7 +118,7 @@ struct LatticeSetup
 class Simulation
 {
 public:
-    using Collision = std::variant<Bgk, Trt>;
+    using Collision = lbm::Collision;
 
 private:
     LatticeSetup setup_;
@@ -167,8 +164,11 @@ private:
     void updateSolidVelocities();
     long step_ = 0;
 
+    //- The fused sweep (streaming/Sweep.cpp), one instantiation per
+    //  operator, macro storage and memory pattern; fusedSweep picks it
     template<class C, bool StoreMacro, kernel::Access A>
     void sweep(const C& coll);
+    void fusedSweep(bool storeMacro);
 
     //- AA: swapped <-> natural layout (exact permutation)
     void permuteLayout(bool toSwapped) const;
@@ -192,8 +192,10 @@ public:
     void naturalLayout() const;
 
     //- Split step, for tests: pull streaming with boundaries, then collide
+    //  (every node on the generic path; always stores rho, u as
+    //  step(true) does)
     void stream();
-    void collide(bool storeMacro = true);
+    void collide();
 
     // Disks
 
