@@ -12,7 +12,8 @@
     disks: the exact discrete mass flux (the same through every plane at
     steady state, linkFlux; lbmImb2D's outlet velocity).  FstarGap is F*
     from Guo's half-force velocity on the fluid column midway between
-    disks, an independent measure of U (the two agree to about 1e-5).
+    disks, an independent measure of U (compared in
+    validation/squareArray/README.md).
 
     Galilean check: with translate = true the disks move at -W through
     the lattice (positions advanced every step, solid fractions
