@@ -16,6 +16,9 @@ add_library(lbmImb STATIC
     analysis/Diagnostics.cpp
     io/Checkpoint.cpp
     CaseRunner.cpp
+    run/RunSetup.cpp
+    run/RunLoop.cpp
+    run/RunOutput.cpp
     imb/SolidFraction.cpp
     io/UnitConverter.cpp
     io/SteadyState.cpp
