@@ -454,6 +454,21 @@ TEST(badInput, unknownMomentumExchangeAndFormulation_listValidNames)
     expectNames(m, {"couplingProperties", "modelA", "modelB"});
 }
 
+TEST(badInput, contactLawSelectedWithFormerModelKey_namesFileKeyAndType)
+{
+    const std::string m = setupError
+    (
+        "constant/couplingProperties", "type            linearSpringDashpot;",
+        "model           linearSpringDashpot;"
+    );
+    expectNames
+    (
+        m,
+        {"couplingProperties", "contact", "entry model", "'type'",
+         "linearSpringDashpot", "hertzMindlin"}
+    );
+}
+
 TEST(badInput, unknownInterpolation_listsValidNames)
 {
     const std::string m = setupError

@@ -65,13 +65,16 @@ Usage
     dem
     {
         deltaT      1e-5;            // must divide the fluid deltaT
-        contact
+        contact                      // run-time family, see contactLaw.H
         {
-            model           linearSpringDashpot;  // | hertzMindlin
-            collisionTime   2e-4;    // linear (or stiffness [N/m])
+            type            linearSpringDashpot;  // | hertzMindlin
             restitution     0.5;
             friction        0.3;
-            // hertzMindlin: youngModulus [Pa], poissonRatio
+            linearSpringDashpotCoeffs
+            {
+                collisionTime   2e-4;    // or stiffness [N/m]
+            }
+            // hertzMindlinCoeffs { youngModulus 1e7; poissonRatio 0.3; }
         }
     }
     writeParticles  true;            // lagrangian cloud "particles"
@@ -79,7 +82,10 @@ Usage
     \endverbatim
 
 SourceFiles
-    demCoupling.C
+    demCoupling.C           construction, input checks
+    demCouplingParticles.C  particle input, DEM set-up, particle location
+    demCouplingForces.C     void fraction, fluid forces, sub-cycling
+    demCouplingIO.C         CSV time series, lagrangian and CSV output
 
 \*---------------------------------------------------------------------------*/
 
@@ -97,6 +103,8 @@ SourceFiles
 #include "voidFraction.H"
 #include "momentumExchange.H"
 #include "dragModel.H"
+#include "contactLaw.H"
+#include "particleCoupling.H"
 #include "couplingFormulas.hpp"
 
 #include "Simulation.hpp"
@@ -106,6 +114,8 @@ SourceFiles
 
 namespace Foam
 {
+
+template<class Type> class interpolation;
 
 class demCoupling
 {
@@ -185,10 +195,50 @@ private:
     //- relative change per step of the hydrodynamic force and flux
     scalar change_;
 
-    void readParticles(const dictionary& pDict);
-    void setupDEM(const dictionary& demDict, const dictionary& pDict);
-    void locateParticles(const bool startup);
-    void openCsv();
+    // Set-up (demCoupling.C, demCouplingParticles.C)
+
+        //- Range checks of the top-level entries
+        void checkBounds() const;
+
+        //- Particles from the generator, the file or a restart time
+        void readParticles(const dictionary& pDict);
+        void generateParticles(const dictionary& gDict, const scalar rhoS);
+        void readParticleFile
+        (
+            const dictionary& pDict,
+            const fileName& file,
+            const scalar rhoS
+        );
+
+        //- Domain, walls, periodicity and gravity from the mesh
+        void setupDomain();
+        //- The contact law (run-time selected) for the one material
+        void setContactLaw(const dictionary& demDict);
+        //- DEM sub-step from dem.deltaT, which must divide the fluid step
+        void setTimeStep(const dictionary& demDict);
+        void setupDEM(const dictionary& demDict, const dictionary& pDict);
+
+        //- Centre cells and the owning rank of every particle
+        void locateParticles(const bool startup);
+
+    // Forces (demCouplingForces.C)
+
+        //- Fluid forces on particle i, in its centre cell (this rank's)
+        particleCoupling couplingOf
+        (
+            const label i,
+            const interpolation<vector>& iU,
+            const interpolation<scalar>& iA,
+            const interpolation<vector>& iG
+        ) const;
+
+    // Output (demCouplingIO.C)
+
+        void openCsv();
+        //- Lagrangian cloud "particles" of this rank's particles
+        void writeCloud() const;
+        //- All particles as <time>/particles.csv (master)
+        void writeParticleCsv() const;
 
 
 public:
