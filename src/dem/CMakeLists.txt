@@ -22,16 +22,7 @@ if(OpenMP_CXX_FOUND)
     target_link_libraries(dem PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-# HDF5 (C API) for particle output; without it Hdf5Writer throws
-find_package(HDF5 COMPONENTS C)
-if(HDF5_FOUND)
-    target_compile_definitions(dem PUBLIC DEM_HAVE_HDF5)
-    if(TARGET hdf5::hdf5)
-        target_link_libraries(dem PUBLIC hdf5::hdf5)
-    else()
-        target_include_directories(dem PUBLIC ${HDF5_INCLUDE_DIRS})
-        target_link_libraries(dem PUBLIC ${HDF5_C_LIBRARIES})
-    endif()
-else()
-    message(STATUS "dem: HDF5 not found, HDF5/XDMF output disabled")
-endif()
+# Particle output through io (HDF5 + XDMF series, atomic CSV files); HDF5
+# is required, as for lbm.  DEM_HAVE_HDF5 stays defined for the tests.
+target_link_libraries(dem PUBLIC io)
+target_compile_definitions(dem PUBLIC DEM_HAVE_HDF5)

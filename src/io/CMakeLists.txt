@@ -1,5 +1,15 @@
 # io: the framework-free input/output layer shared by src/lbm, src/dem, the
 # coupling library and the tools (never includes OpenFOAM)
-add_library(io INTERFACE)
-target_include_directories(io INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_features(io INTERFACE cxx_std_17)
+# HDF5 C API for the series writer (FindHDF5 probes the wrappers with a C
+# test program)
+enable_language(C)
+find_package(HDF5 REQUIRED COMPONENTS C)
+add_library(io STATIC
+    hdf5Series.cpp
+    xdmfIndex.cpp
+)
+target_include_directories(io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(io PUBLIC cxx_std_17)
+# Public: the lbm and dem tests read the HDF5 output back
+target_include_directories(io PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(io PUBLIC ${HDF5_C_LIBRARIES})

@@ -1,10 +1,7 @@
 # lbmImb: framework-free D2Q9 lattice-Boltzmann library with the
 # Noble-Torczynski immersed moving boundary (issue 3).  Never includes
-# OpenFOAM.  Dependencies: nlohmann-json (case file), HDF5 C API (fields).
+# OpenFOAM.  Dependencies: nlohmann-json (case file), io (HDF5 fields).
 find_package(nlohmann_json 3.9 REQUIRED)
-# FindHDF5 probes the wrappers with a C test program
-enable_language(C)
-find_package(HDF5 REQUIRED COMPONENTS C)
 
 add_library(lbmImb STATIC
     Simulation.cpp
@@ -28,12 +25,9 @@ add_library(lbmImb STATIC
     analysis/SquareArray.cpp
 )
 target_include_directories(lbmImb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# Public: tests read the HDF5 output back
-target_include_directories(lbmImb PUBLIC ${HDF5_C_INCLUDE_DIRS}
-    ${HDF5_INCLUDE_DIRS})
 target_compile_features(lbmImb PUBLIC cxx_std_17)
-target_link_libraries(lbmImb PUBLIC nlohmann_json::nlohmann_json
-    ${HDF5_C_LIBRARIES})
+# Public: io carries HDF5, whose output the tests read back
+target_link_libraries(lbmImb PUBLIC nlohmann_json::nlohmann_json io)
 if(OpenMP_CXX_FOUND)
     target_link_libraries(lbmImb PUBLIC OpenMP::OpenMP_CXX)
 endif()

@@ -4,11 +4,12 @@ Class
 
 Description
     Particle output.
-    - CSV snapshot: one file per call, header
+    - CSV snapshot: one file per call, complete or absent (written through
+      io::AtomicOutput), header
       "id,x,y,d,vx,vy,omega,fx,fy,torque" (SI units), readable by
       dem::readCsv (columns x, y, d) and by the LBM solver.
-    - HDF5 + XDMF: one HDF5 file, one group per output step
-      (/step_000000, ...) with datasets x (N x 2, m), v (N x 3, m/s, z = 0
+    - HDF5 + XDMF (io::Hdf5Series): one HDF5 file, one group per output
+      step (/step_000000, ...) with datasets x (N x 2, m), v (N x 3, m/s, z = 0
       so XDMF sees a vector), omega (N, rad/s), d (N, m), f (N x 3, N),
       material (N); each dataset has a "units" attribute, each group a
       "time" attribute and / carries the run parameters (depth, domain,
@@ -24,6 +25,7 @@ SourceFiles
 
 #include "Simulation.hpp"
 #include "io/CaseInput.hpp"
+#include "hdf5Series.hpp"
 
 #include <string>
 #include <vector>
@@ -35,7 +37,7 @@ namespace dem
 void writeCsvSnapshot(const std::string& file, const Simulation& sim);
 
 
-//- True if the library was built with HDF5
+//- True if the library was built with HDF5 (always, since HDF5 is required)
 bool haveHdf5();
 
 
@@ -51,17 +53,12 @@ public:
     //- Append the current state as a new step
     void write(const Simulation& sim);
 
-    int nSteps() const { return static_cast<int>(times_.size()); }
-    const std::string& h5File() const { return h5_; }
-    const std::string& xdmfFile() const { return xmf_; }
+    int nSteps() const { return static_cast<int>(series_.nFrames()); }
+    const std::string& h5File() const { return series_.file(); }
+    const std::string& xdmfFile() const { return series_.indexFile(); }
 
 private:
-    void writeXdmf() const;
-
-    std::string h5_, xmf_;
-    long long fileId_ = -1;
-    std::vector<double> times_;
-    std::vector<std::size_t> counts_;
+    io::Hdf5Series series_;
 };
 
 

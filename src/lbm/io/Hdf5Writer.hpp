@@ -1,6 +1,7 @@
 /*---------------------------------------------------------------------------*\
     Hdf5Writer.hpp -- field and particle output, one HDF5 file per run, with
-    an XDMF index so that ParaView opens the fields directly.
+    an XDMF index so that ParaView opens the fields directly; the lbm layout
+    over the series writer of src/io (hdf5Series.hpp).
 
     Layout (STYLE.md): /step_<NNNNNNNN>/fields/{rho, p, ux, uy, eps, B}
     as [ny][nx] cell data, /step_<NNNNNNNN>/particles/{x, y, d, fx, fy,
@@ -16,6 +17,8 @@
     uninterrupted run.
 \*---------------------------------------------------------------------------*/
 #pragma once
+
+#include "hdf5Series.hpp"
 
 #include <functional>
 #include <map>
@@ -39,17 +42,14 @@ struct FieldFrame
 
 class Hdf5Writer
 {
-    std::string h5_;
-    std::string xmf_;
+    io::Hdf5Series series_;
     int nx_, ny_;
     double h_;
-    std::vector<std::pair<long, double>> steps_;
+    std::vector<io::Hdf5Series::Step> steps_;
+    //- Fields of the last frame written, listed for every frame
     std::vector<std::string> fieldNames_;
 
-    void writeXdmf() const;
-
-    //- Names only, no file (the continuing constructor opens it itself)
-    Hdf5Writer(const std::string& base, int nx, int ny, double h);
+    void writeXdmf();
 
 public:
     //- Create (truncate) base.h5 and base.xmf; attributes go on "/"
@@ -64,7 +64,7 @@ public:
 
     void write(const FieldFrame& frame);
 
-    const std::string& file() const { return h5_; }
+    const std::string& file() const { return series_.file(); }
 };
 
 } // namespace lbm
