@@ -17,8 +17,8 @@ Foam::autoPtr<Foam::contactLaw> Foam::contactLaw::New
     const dem::ParticleSet& particles
 )
 {
-    // The selection keyword was 'model' before the laws became a run-time
-    // family: refuse it rather than guess
+    // 'model' is not this family's selection keyword: a dictionary using
+    // it is refused with the right one, never read with a default law
     if (dict.found("model", keyType::LITERAL))
     {
         FatalIOErrorInFunction(dict)
