@@ -160,7 +160,9 @@ private:
     //  kernel (at rest, its U_s terms are left out at compile time)
     bool solidsMoving_ = false;
 
+    //- Cut the rows into segments (streaming/Segments.cpp)
     void buildSegments();
+    void buildRowSegments(int y);
     void updateSolidVelocities();
     long step_ = 0;
 

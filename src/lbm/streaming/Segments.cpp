@@ -2,30 +2,96 @@
     Segments.cpp -- packet planning of the fused sweep: each interior row cut
     into fluid runs of whole vectors, IMB packets and runs of cells shared
     by two disks (Simulation::buildSegments).
+
+    A row is cut where the kernel changes, and each run ends in one masked
+    vector: with the many short runs of a packing's row these cost more
+    than the IMB arithmetic itself.  So the IMB kernel runs on "packets" of
+    whole vectors: the cells of one or more disks, padded with the fluid
+    cells next to them (B = 0, where the IMB update is the TRT one) and
+    swallowing fluid gaps shorter than minFluidRun; fluid runs are cut to
+    whole vectors, their rest joins the next packet.  Only row ends and
+    cells shared by two disks (generic path) leave partial vectors.
 \*---------------------------------------------------------------------------*/
 #include "Simulation.hpp"
 
 namespace lbm
 {
 
+namespace
+{
+
+constexpr int vec = 8;
+constexpr int minFluidRun = 24;
+
+//- The interior cells x = 1 .. xEnd-1 of row y, by kind
+struct RowCells
+{
+    const Grid& g;
+    const SolidMap& sm;
+    int y;
+    int xEnd;
+
+    //- 0 fluid, 1 one disk, 2 shared
+    int kind(int x) const
+    {
+        const int sc = sm.cellToSolid[g.index(x, y)];
+        return sc < 0 ? 0 : sm.cells[sc].count == 1 ? 1 : 2;
+    }
+
+    //- End of the fluid gap from x
+    int gapEnd(int x) const
+    {
+        while (x < xEnd && kind(x) == 0) { ++x; }
+        return x;
+    }
+
+    //- A fluid gap from x long enough (or reaching the row's end) to be a
+    //  run of its own
+    bool fluidRunAt(int x, int& g1) const
+    {
+        g1 = gapEnd(x);
+        return g1 == xEnd || g1 - x >= minFluidRun;
+    }
+};
+
+//- End of the packet from p0: up to a shared cell, or a fluid run of its
+//  own at a whole vector; solid: it holds a disk's cell
+int packetEnd(const RowCells& r, int p0, bool& solid)
+{
+    int x = p0;
+    solid = false;
+    while (x < r.xEnd)
+    {
+        const int kx = r.kind(x);
+        if (kx == 2)
+        {
+            break;
+        }
+        if (kx == 1 || (x - p0) % vec != 0)
+        {
+            solid = solid || kx == 1;
+            ++x;
+            continue;
+        }
+        int g1;
+        if (r.fluidRunAt(x, g1))
+        {
+            break;
+        }
+        x = g1;
+    }
+    return x;
+}
+
+} // namespace
+
+
 void Simulation::buildSegments()
 {
-    // A row is cut where the kernel changes, and each run ends in one
-    // masked vector: with the many short runs of a packing's row these
-    // cost more than the IMB arithmetic itself.  So the IMB kernel runs on
-    // "packets" of whole vectors: the cells of one or more disks, padded
-    // with the fluid cells next to them (B = 0, where the IMB update is the
-    // TRT one) and swallowing fluid gaps shorter than minFluidRun; fluid
-    // runs are cut to whole vectors, their rest joins the next packet.
-    // Only row ends and cells shared by two disks (generic path) leave
-    // partial vectors.
-    constexpr int vec = 8;
-    constexpr int minFluidRun = 24;
     segments_.clear();
     rowSegment_.assign(grid_.ny + 1, 0);
     laneB_.clear();
     entryLane_.assign(solids_.entries.size(), -1);
-    const int xEnd = grid_.nx - 1;
     for (int y = 0; y < grid_.ny; ++y)
     {
         rowSegment_[y] = static_cast<int>(segments_.size());
@@ -33,89 +99,60 @@ void Simulation::buildSegments()
         {
             continue;  // every node of a wall row takes the generic path
         }
-        // 0 fluid, 1 one disk, 2 shared
-        auto kindOf = [&](int x)
-        {
-            const int sc = solids_.cellToSolid[grid_.index(x, y)];
-            return sc < 0 ? 0 : solids_.cells[sc].count == 1 ? 1 : 2;
-        };
-        auto gapEnd = [&](int x)
-        {
-            while (x < xEnd && kindOf(x) == 0) { ++x; }
-            return x;
-        };
-        int x = 1;
-        while (x < xEnd)
-        {
-            const int k = kindOf(x);
-            if (k == 2)
-            {
-                int x1 = x + 1;
-                while (x1 < xEnd && kindOf(x1) == 2) { ++x1; }
-                segments_.push_back({x, x1, 2, -1});
-                x = x1;
-                continue;
-            }
-            if (k == 0)
-            {
-                const int g1 = gapEnd(x);
-                if (g1 == xEnd || g1 - x >= minFluidRun)
-                {
-                    const int x1 =
-                        g1 == xEnd ? xEnd : x + (g1 - x) / vec * vec;
-                    segments_.push_back({x, x1, 0, -1});
-                    x = x1;
-                    continue;
-                }
-            }
-            // A packet from x
-            const int p0 = x;
-            bool solid = false;
-            while (x < xEnd)
-            {
-                const int kx = kindOf(x);
-                if (kx == 2)
-                {
-                    break;
-                }
-                if (kx == 1 || (x - p0) % vec != 0)
-                {
-                    solid = solid || kx == 1;
-                    ++x;
-                    continue;
-                }
-                const int g1 = gapEnd(x);
-                if (g1 == xEnd || g1 - x >= minFluidRun)
-                {
-                    break;
-                }
-                x = g1;
-            }
-            if (!solid)
-            {
-                // Short fluid gap before a shared cell
-                segments_.push_back({p0, x, 0, -1});
-                continue;
-            }
-            const int lane0 = static_cast<int>(laneB_.size());
-            segments_.push_back({p0, x, 1, lane0});
-            for (int xl = p0; xl < x; ++xl)
-            {
-                const int sc = solids_.cellToSolid[grid_.index(xl, y)];
-                if (sc >= 0)
-                {
-                    entryLane_[solids_.cells[sc].first] =
-                        static_cast<int>(laneB_.size());
-                }
-                laneB_.push_back(sc >= 0 ? cellB_[sc] : 0.0);
-            }
-        }
+        buildRowSegments(y);
     }
     rowSegment_[grid_.ny] = static_cast<int>(segments_.size());
     laneUsx_.assign(laneB_.size(), 0.0);
     laneUsy_.assign(laneB_.size(), 0.0);
     laneFx_.assign(laneB_.size(), 0.0);
     laneFy_.assign(laneB_.size(), 0.0);
+}
+
+
+void Simulation::buildRowSegments(int y)
+{
+    const RowCells r{grid_, solids_, y, grid_.nx - 1};
+    int x = 1;
+    while (x < r.xEnd)
+    {
+        const int k = r.kind(x);
+        if (k == 2)
+        {
+            int x1 = x + 1;
+            while (x1 < r.xEnd && r.kind(x1) == 2) { ++x1; }
+            segments_.push_back({x, x1, 2, -1});
+            x = x1;
+            continue;
+        }
+        int g1;
+        if (k == 0 && r.fluidRunAt(x, g1))
+        {
+            const int x1 = g1 == r.xEnd ? r.xEnd : x + (g1 - x) / vec * vec;
+            segments_.push_back({x, x1, 0, -1});
+            x = x1;
+            continue;
+        }
+        const int p0 = x;
+        bool solid;
+        x = packetEnd(r, p0, solid);
+        if (!solid)
+        {
+            // Short fluid gap before a shared cell
+            segments_.push_back({p0, x, 0, -1});
+            continue;
+        }
+        segments_.push_back({p0, x, 1, static_cast<int>(laneB_.size())});
+        for (int xl = p0; xl < x; ++xl)
+        {
+            const int sc = solids_.cellToSolid[grid_.index(xl, y)];
+            if (sc >= 0)
+            {
+                entryLane_[solids_.cells[sc].first] =
+                    static_cast<int>(laneB_.size());
+            }
+            laneB_.push_back(sc >= 0 ? cellB_[sc] : 0.0);
+        }
+    }
 }
 
 } // namespace lbm
