@@ -257,6 +257,8 @@ TEST(Hdf5Series, pointSetsWithArrayTime)
 
 TEST(Hdf5Series, errorsAreReported)
 {
+    // The exceptions are the report: no HDF5 error stacks on stderr
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     const TempDir tmp;
     EXPECT_THROW(io::Hdf5Series(tmp / "none.h5", tmp / "none.xmf",
                                 cellLayout(),
