@@ -14,6 +14,11 @@ Description
       - every row has exactly as many cells as the header
       - blank lines are skipped (but counted for line numbers)
       - a file with no header line is an error
+    CsvOptions relax two rules for readers that need it (the lbmImb2D
+    particle file): comment lines, and files without a header whose
+    columns are then named by a fixed list.
+    readCsvFile(path) reads and parses a file, refusing what is not a
+    regular non-empty file; its errors name the file ("path:line: ...").
     parseNumber(text) reads a cell as a finite double (locale-independent),
     the whole cell or nothing.
     Errors are CsvError, carrying the line number (0: no line).
@@ -23,7 +28,10 @@ Description
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
+#include <fstream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -69,6 +77,21 @@ struct CsvTable
     }
 };
 
+//- Relaxations of the default rules (the defaults are the strict ones)
+struct CsvOptions
+{
+    //- Lines whose first non-blank character is this are skipped, like
+    //  blank ones ('\0': none)
+    char comment = '\0';
+    //- When not empty and the first cell of the first line is a number,
+    //  the file has no header and its columns are the first names of
+    //  this list
+    std::vector<std::string> implicitHeader;
+};
+
+//- A cell as a finite double, or nullopt (empty, trailing text, nan, inf)
+inline std::optional<double> parseNumber(const std::string& cell);
+
 namespace detail
 {
 
@@ -104,10 +127,50 @@ inline std::vector<std::string> splitLine(const std::string& line, std::size_t l
     return cells;
 }
 
+inline void checkHeader(const std::vector<std::string>& cells, std::size_t lineNo)
+{
+    for (std::size_t i = 0; i < cells.size(); ++i)
+    {
+        if (cells[i].empty())
+        {
+            throw CsvError
+            (
+                lineNo, "header: column " + std::to_string(i + 1) + " has no name"
+            );
+        }
+        for (std::size_t j = 0; j < i; ++j)
+        {
+            if (cells[j] == cells[i])
+            {
+                throw CsvError(lineNo, "header: duplicate column '" + cells[i] + "'");
+            }
+        }
+    }
+}
+
+//- The implicit header of a first line of data (CsvOptions)
+inline std::vector<std::string> implicitHeader
+(
+    const std::vector<std::string>& cells, const CsvOptions& opt, std::size_t lineNo
+)
+{
+    if (cells.size() > opt.implicitHeader.size())
+    {
+        throw CsvError
+        (
+            lineNo,
+            std::to_string(cells.size()) + " cells, but a file without a header "
+            "has at most " + std::to_string(opt.implicitHeader.size())
+          + " columns"
+        );
+    }
+    return {opt.implicitHeader.begin(), opt.implicitHeader.begin() + cells.size()};
+}
+
 } // namespace detail
 
 //- Parses the whole text of a CSV file (see file header for the rules)
-inline CsvTable parseCsv(const std::string& text)
+inline CsvTable parseCsv(const std::string& text, const CsvOptions& opt)
 {
     CsvTable t;
     std::size_t pos = 0;
@@ -132,34 +195,23 @@ inline CsvTable parseCsv(const std::string& text)
         {
             line.pop_back();
         }
-        if (detail::trim(line).empty())
+        const std::string trimmed = detail::trim(line);
+        if (trimmed.empty() || (opt.comment != '\0' && trimmed[0] == opt.comment))
         {
             continue;
         }
         std::vector<std::string> cells = detail::splitLine(line, lineNo);
         if (!haveHeader)
         {
-            for (std::size_t i = 0; i < cells.size(); ++i)
-            {
-                if (cells[i].empty())
-                {
-                    throw CsvError
-                    (
-                        lineNo, "header: column " + std::to_string(i + 1) + " has no name"
-                    );
-                }
-                for (std::size_t j = 0; j < i; ++j)
-                {
-                    if (cells[j] == cells[i])
-                    {
-                        throw CsvError(lineNo, "header: duplicate column '" + cells[i] + "'");
-                    }
-                }
-            }
-            t.header = std::move(cells);
-            t.headerLine = lineNo;
             haveHeader = true;
-            continue;
+            if (opt.implicitHeader.empty() || !parseNumber(cells[0]))
+            {
+                detail::checkHeader(cells, lineNo);
+                t.header = std::move(cells);
+                t.headerLine = lineNo;
+                continue;
+            }
+            t.header = detail::implicitHeader(cells, opt, lineNo);
         }
         if (cells.size() != t.header.size())
         {
@@ -178,6 +230,49 @@ inline CsvTable parseCsv(const std::string& text)
         throw CsvError(lineNo == 0 ? 1 : lineNo, "empty file: no header line");
     }
     return t;
+}
+
+//- Parses with the strict default rules
+inline CsvTable parseCsv(const std::string& text)
+{
+    return parseCsv(text, CsvOptions{});
+}
+
+//- Reads and parses the file at path.  Refuses a path that is missing, not
+//  a regular file (a directory) or empty; every CsvError names the file:
+//  "path: ..." or "path:line: ..."
+inline CsvTable readCsvFile(const std::string& path, const CsvOptions& opt = {})
+{
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st))
+    {
+        throw CsvError(0, path + ": no such file");
+    }
+    if (!fs::is_regular_file(st))
+    {
+        throw CsvError(0, path + ": not a regular file");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in)
+    {
+        throw CsvError(0, path + ": cannot open for reading");
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (text.str().empty())
+    {
+        throw CsvError(0, path + ": empty file");
+    }
+    try
+    {
+        return parseCsv(text.str(), opt);
+    }
+    catch (const CsvError& e)
+    {
+        throw CsvError(e.line(), path + ":" + std::to_string(e.line()) + ": " + e.what());
+    }
 }
 
 //- A cell as a finite double, or nullopt (empty, trailing text, nan, inf)

@@ -20,6 +20,7 @@ add_library(lbmImb STATIC
     io/UnitConverter.cpp
     io/SteadyState.cpp
     io/CaseConfig.cpp
+    io/ParticleFile.cpp
     io/Hdf5Writer.cpp
     particles/RandomPacking.cpp
     analysis/SquareArray.cpp

@@ -1,13 +1,18 @@
+// The DEM case reader (CaseInput.hpp): the keys are validated by the
+// schema below (src/io/caseSchema.hpp), then each section is read and
+// checked in turn; every problem is collected and reported at once
 #include "io/CaseInput.hpp"
 
 #include "packing/Packing.hpp"
+
+#include "caseSchema.hpp"
+#include "csvReader.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <sstream>
 
 namespace dem
@@ -15,177 +20,517 @@ namespace dem
 
 using json = nlohmann::json;
 
-int editDistance(const std::string& a, const std::string& b)
+namespace
 {
-    std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
-    for (std::size_t i = 1; i <= a.size(); ++i)
-    {
-        cur[0] = static_cast<int>(i);
-        for (std::size_t j = 1; j <= b.size(); ++j)
-        {
-            const int sub = prev[j - 1]
-                + (std::tolower(a[i - 1]) == std::tolower(b[j - 1]) ? 0 : 1);
-            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
-        }
-        prev.swap(cur);
-    }
-    return prev[b.size()];
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+const std::vector<std::string> wallTypes{"halfPlane", "segment"};
+
+//- Every key of the case (CaseInput.hpp); walls are checked by their type
+//  (wallSchema)
+const io::Schema& caseSchema()
+{
+    using namespace io;
+    static const Schema s{{
+        object("domain", {{pair("min").required(), pair("max").required(),
+                           list("periodic")}}).required(),
+        pair("gravity"),
+        number("depth").above(0),
+        number("timeStep").required().above(0),
+        number("endTime").atLeast(0),
+        number("skin").atLeast(0),
+        number("impactSpeed").above(0),
+        list("materials").required().nonEmpty().of({{
+            text("name").required(),
+            number("density").required().above(0)}}),
+        list("contactLaws").required().nonEmpty().of({{
+            list("materials").required(),
+            text("model").required().oneOf({"linearSpringDashpot",
+                                            "hertzMindlin"}),
+            number("stiffness").above(0),
+            number("collisionTime").above(0),
+            number("restitution").required().above(0).atMost(1),
+            number("friction").atLeast(0),
+            number("rollingFriction").atLeast(0),
+            number("tangentialStiffnessRatio").above(0),
+            flag("tangentialDamping"),
+            flag("noAttraction"),
+            number("youngsModulus").above(0),
+            number("poissonRatio").above(-1).below(0.5)}}),
+        list("walls"),
+        object("particles", {{text("file"), list("list"), text("material")}})
+            .required(),
+        object("output", {{text("directory"), number("interval").atLeast(0),
+                           flag("csv"), flag("hdf5")}}),
+        number("overlapTolerance").atLeast(0).atMost(1),
+    }};
+    return s;
 }
 
+const io::Schema& wallSchema(const std::string& type)
+{
+    using namespace io;
+    static const Schema halfPlane{{text("type"), pair("point").required(),
+        pair("normal").required(), text("material"), pair("velocity")}};
+    static const Schema segment{{text("type"), pair("a").required(),
+        pair("b").required(), text("material"), pair("velocity")}};
+    return type == "halfPlane" ? halfPlane : segment;
+}
 
-std::string closestName
+//- The checks the schema cannot express: domain.periodic and each wall
+//  by its type
+void checkShapes(const json& root, io::Problems& p)
+{
+    if (root.contains("domain") && root.at("domain").contains("periodic"))
+    {
+        const json& v = root.at("domain").at("periodic");
+        if (!v.is_array() || v.size() != 2 || !v[0].is_boolean() || !v[1].is_boolean())
+        {
+            p.at("domain.periodic", "must be [bool, bool]");
+        }
+    }
+    const json& w = root.contains("walls") ? root.at("walls") : json::array();
+    for (std::size_t i = 0; w.is_array() && i < w.size(); ++i)
+    {
+        const std::string path = io::elementPath("walls", i);
+        if (!w[i].is_object() || !w[i].contains("type"))
+        {
+            p.at(path, "missing key 'type'");
+            continue;
+        }
+        const json& t = w[i]["type"];
+        const std::string type = t.is_string() ? t.get<std::string>() : t.dump();
+        if (std::find(wallTypes.begin(), wallTypes.end(), type) == wallTypes.end())
+        {
+            io::unknownName(path + ".type", "wall type", type, wallTypes, p);
+            continue;
+        }
+        io::check(w[i], wallSchema(type), path, p);
+    }
+}
+
+double num(const json& o, const char* k, double def)
+{
+    return o.contains(k) ? o.at(k).get<double>() : def;
+}
+
+bool flag(const json& o, const char* k, bool def)
+{
+    return o.contains(k) ? o.at(k).get<bool>() : def;
+}
+
+Vec2 vec2(const json& v)
+{
+    return Vec2(v[0].get<double>(), v[1].get<double>());
+}
+
+std::string join(const std::vector<std::string>& v)
+{
+    return io::listOf(v);
+}
+
+//- Columns x, y, d of a particle CSV (io::readCsvFile: a header naming
+//  them, other columns ignored); CsvError naming the file and line
+void readParticleFile
 (
-    const std::string& name, const std::vector<std::string>& candidates
+    const std::string& file, std::vector<Vec2>& x, std::vector<double>& d
 )
 {
-    std::string best;
-    int bestD = std::numeric_limits<int>::max();
-    for (const std::string& c : candidates)
+    const io::CsvTable t = io::readCsvFile(file);
+    const auto ix = t.column("x");
+    const auto iy = t.column("y");
+    const auto id = t.column("d");
+    if (!ix || !iy || !id)
     {
-        const int d = editDistance(name, c);
-        if (d < bestD)
+        throw io::CsvError(t.headerLine, "'" + file
+            + "': header must name columns x, y, d");
+    }
+    for (std::size_t k = 0; k < t.rows.size(); ++k)
+    {
+        try
         {
-            bestD = d;
-            best = c;
+            x.emplace_back(io::cellNumber(t, k, *ix), io::cellNumber(t, k, *iy));
+            d.push_back(io::cellNumber(t, k, *id));
+        }
+        catch (const io::CsvError& e)
+        {
+            throw io::CsvError(e.line(), file + ":" + std::to_string(e.line())
+                + ": " + e.what());
         }
     }
-    return best;
 }
+
+} // namespace
 
 
 namespace
 {
 
-std::string join(const std::vector<std::string>& v)
+//- Reads the sections of a schema-checked case into c, one function per
+//  section, adding the problems found to p
+struct Reader
 {
-    std::string s;
-    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
-    return s;
-}
+    const json& root;
+    const std::string& baseDir;
+    io::Problems& p;
+    CaseInput& c;
+    std::vector<double> density;
 
-
-//- A JSON object with a fixed set of valid keys and a path for messages
-class Obj
-{
-public:
-    Obj(const json& j, std::string path, std::vector<std::string> allowed)
-    :
-        j_(j), path_(std::move(path)), allowed_(std::move(allowed))
+    //- Index of a material, or -1 after reporting it at path
+    int materialIndex(const std::string& name, const std::string& path)
     {
-        if (!j_.is_object())
+        const auto& m = c.materialNames;
+        const auto it = std::find(m.begin(), m.end(), name);
+        if (it == m.end())
         {
-            throw InputError(where() + "must be an object { ... }");
+            io::unknownName(path, "material", name, m, p);
+            return -1;
         }
-        for (const auto& [key, value] : j_.items())
-        {
-            if (std::find(allowed_.begin(), allowed_.end(), key)
-                == allowed_.end())
-            {
-                throw InputError(where() + "unknown key '" + key
-                    + "'; did you mean '" + closestName(key, allowed_)
-                    + "'? (valid keys: " + join(allowed_) + ")");
-            }
-        }
+        return static_cast<int>(it - m.begin());
     }
 
-    bool has(const std::string& k) const { return j_.contains(k); }
-    const json& at(const std::string& k) const
-    {
-        if (!has(k)) throw InputError(where() + "missing key '" + k + "'");
-        return j_.at(k);
-    }
-    std::string path(const std::string& k) const
-    {
-        return path_.empty() ? k : path_ + "." + k;
-    }
-
-    //- number in [lo, hi] (open ends when loOpen/hiOpen)
-    double num
-    (
-        const std::string& k, double lo, double hi,
-        bool loOpen = false, bool hiOpen = false
-    ) const
-    {
-        const json& v = at(k);
-        if (!v.is_number())
-        {
-            throw InputError(path(k) + ": must be a number, got " + v.dump());
-        }
-        const double x = v.get<double>();
-        const bool bad = !std::isfinite(x) || (loOpen ? x <= lo : x < lo)
-            || (hiOpen ? x >= hi : x > hi);
-        if (bad)
-        {
-            std::ostringstream os;
-            os << path(k) << ": " << x << " is out of range "
-               << (loOpen ? "(" : "[") << lo << ", " << hi
-               << (hiOpen ? ")" : "]");
-            throw InputError(os.str());
-        }
-        return x;
-    }
-    double num
-    (
-        const std::string& k, double def, double lo, double hi,
-        bool loOpen, bool hiOpen
-    ) const
-    {
-        return has(k) ? num(k, lo, hi, loOpen, hiOpen) : def;
-    }
-
-    bool flag(const std::string& k, bool def) const
-    {
-        if (!has(k)) return def;
-        if (!at(k).is_boolean())
-        {
-            throw InputError(path(k) + ": must be true or false");
-        }
-        return at(k).get<bool>();
-    }
-
-    std::string str(const std::string& k) const
-    {
-        if (!at(k).is_string())
-        {
-            throw InputError(path(k) + ": must be a string");
-        }
-        return at(k).get<std::string>();
-    }
-    std::string str(const std::string& k, const std::string& def) const
-    {
-        return has(k) ? str(k) : def;
-    }
-
-    Vec2 vec2(const std::string& k) const
-    {
-        const json& v = at(k);
-        if (!v.is_array() || v.size() != 2 || !v[0].is_number()
-            || !v[1].is_number())
-        {
-            throw InputError(path(k) + ": must be [x, y], got " + v.dump());
-        }
-        return Vec2(v[0].get<double>(), v[1].get<double>());
-    }
-
-    std::string where() const
-    {
-        return path_.empty() ? std::string("case: ") : path_ + ": ";
-    }
-
-private:
-    const json& j_;
-    std::string path_;
-    std::vector<std::string> allowed_;
+    void domain();
+    void scalars();
+    void materials();
+    void particles();
+    void particlePositions(std::vector<Vec2>& x, std::vector<double>& d);
+    void overlaps(const std::vector<Vec2>& x, const std::vector<double>& d);
+    void contactLaws();
+    bool contactLaw(const json& o, const std::string& path, int a, int b,
+                    ContactLaw& law);
+    double referenceMass(int a, int b) const;
+    void walls();
+    void output();
 };
 
 
-std::string indexed(const std::string& base, std::size_t i)
+void Reader::domain()
 {
-    return base + "[" + std::to_string(i) + "]";
+    const json& d = root.at("domain");
+    Domain& box = c.sim.domain;
+    box.lo = vec2(d.at("min"));
+    box.hi = vec2(d.at("max"));
+    if (!(box.hi.x() > box.lo.x() && box.hi.y() > box.lo.y()))
+    {
+        p.at("domain.max", "must exceed domain.min in x and y");
+    }
+    if (d.contains("periodic"))
+    {
+        box.periodicX = d.at("periodic")[0].get<bool>();
+        box.periodicY = d.at("periodic")[1].get<bool>();
+    }
 }
 
-constexpr double inf = std::numeric_limits<double>::infinity();
+
+void Reader::scalars()
+{
+    Simulation& sim = c.sim;
+    if (root.contains("gravity")) sim.gravity = vec2(root.at("gravity"));
+    sim.particles.depth = num(root, "depth", 1.0);
+    sim.dt = root.at("timeStep").get<double>();
+    c.endTime = num(root, "endTime", 0.0);
+    sim.skin = num(root, "skin", 0.0);
+    sim.impactSpeed = num(root, "impactSpeed", 1.0);
+    c.overlapTolerance = num(root, "overlapTolerance", 1e-6);
+}
+
+
+void Reader::materials()
+{
+    const json& m = root.at("materials");
+    for (std::size_t i = 0; i < m.size(); ++i)
+    {
+        const std::string name = m[i].at("name").get<std::string>();
+        if (std::find(c.materialNames.begin(), c.materialNames.end(), name)
+            != c.materialNames.end())
+        {
+            p.at(io::elementPath("materials", i) + ".name",
+                 "duplicate material '" + name + "'");
+        }
+        c.materialNames.push_back(name);
+        density.push_back(m[i].at("density").get<double>());
+    }
+}
+
+
+//- Positions and diameters of particles.file (a CSV naming x, y, d) or
+//  particles.list
+void Reader::particlePositions(std::vector<Vec2>& x, std::vector<double>& d)
+{
+    const json& pj = root.at("particles");
+    if (pj.contains("file") == pj.contains("list"))
+    {
+        p.at("particles", "give exactly one of 'file' and 'list'");
+        return;
+    }
+    if (pj.contains("file"))
+    {
+        std::string f = pj.at("file").get<std::string>();
+        if (!f.empty() && f[0] != '/') f = baseDir + "/" + f;
+        try
+        {
+            readParticleFile(f, x, d);
+        }
+        catch (const io::CsvError& e)
+        {
+            p.at("particles.file", e.what());
+        }
+        return;
+    }
+    const json& l = pj.at("list");
+    for (std::size_t i = 0; i < l.size(); ++i)
+    {
+        const json& e = l[i];
+        if (!e.is_array() || e.size() != 3 || !e[0].is_number()
+            || !e[1].is_number() || !e[2].is_number())
+        {
+            p.at(io::elementPath("particles.list", i), "must be [x, y, d]");
+            continue;
+        }
+        x.emplace_back(e[0].get<double>(), e[1].get<double>());
+        d.push_back(e[2].get<double>());
+    }
+}
+
+
+void Reader::particles()
+{
+    const json& pj = root.at("particles");
+    const int mat = pj.contains("material")
+        ? materialIndex(pj.at("material").get<std::string>(),
+                        "particles.material")
+        : 0;
+    std::vector<Vec2> x;
+    std::vector<double> d;
+    const std::size_t before = p.size();
+    particlePositions(x, d);
+    if (x.empty() && p.size() == before)
+    {
+        p.at("particles", "no particles");
+    }
+    const Domain& box = c.sim.domain;
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        const std::string id = "particle " + std::to_string(i);
+        if (!(d[i] > 0.0))
+        {
+            p.add(id + ": diameter must be > 0");
+        }
+        for (int k = 0; k < 2; ++k)
+        {
+            if (!box.periodic(k)
+                && (x[i][k] < box.lo[k] || x[i][k] > box.hi[k]))
+            {
+                std::ostringstream os;
+                os << id << " at (" << x[i].x() << ", " << x[i].y()
+                   << ") is outside the domain in " << (k == 0 ? "x" : "y");
+                p.add(os.str());
+            }
+        }
+    }
+    if (p.size() != before || mat < 0)
+    {
+        return;
+    }
+    for (std::size_t i = 0; i < x.size(); ++i)
+    {
+        c.sim.particles.add(x[i], d[i], density[mat], mat);
+    }
+    overlaps(x, d);
+}
+
+
+//- Initial pairs overlapping by more than overlapTolerance (first five)
+void Reader::overlaps(const std::vector<Vec2>& x, const std::vector<double>& d)
+{
+    const Simulation& sim = c.sim;
+    std::vector<std::string> bad;
+    int nBad = 0;
+    for (const auto& [i, j] : linkedCellPairs(sim.particles, sim.domain, 0.0))
+    {
+        const double dist = sim.domain.minimumImage(x[j] - x[i]).norm();
+        const double ov = (0.5*(d[i] + d[j]) - dist)/std::min(d[i], d[j]);
+        if (ov > c.overlapTolerance)
+        {
+            ++nBad;
+            if (bad.size() < 5)
+            {
+                std::ostringstream os;
+                os << "(" << i << ", " << j << ") by " << ov << " d";
+                bad.push_back(os.str());
+            }
+        }
+    }
+    if (nBad)
+    {
+        std::ostringstream os;
+        os << nBad << " initial pair"
+           << (nBad > 1 ? "s overlap" : " overlaps")
+           << " by more than overlapTolerance = " << c.overlapTolerance
+           << " d: " << join(bad) << (nBad > 5 ? ", ..." : "");
+        p.at("particles", os.str());
+    }
+}
+
+
+void Reader::contactLaws()
+{
+    const json& l = root.at("contactLaws");
+    for (std::size_t i = 0; i < l.size(); ++i)
+    {
+        const std::string path = io::elementPath("contactLaws", i);
+        const std::string mpath = path + ".materials";
+        const json& mp = l[i].at("materials");
+        if (mp.size() != 2 || !mp[0].is_string() || !mp[1].is_string())
+        {
+            p.at(mpath, "must be [\"name\", \"name\"]");
+            continue;
+        }
+        const int a = materialIndex(mp[0].get<std::string>(), mpath);
+        const int b = materialIndex(mp[1].get<std::string>(), mpath);
+        ContactLaw law;
+        if (a < 0 || b < 0 || !contactLaw(l[i], path, a, b, law))
+        {
+            continue;
+        }
+        if (c.sim.materials.has(a, b))
+        {
+            p.at(path, "a law between '" + c.materialNames[a] + "' and '"
+                + c.materialNames[b] + "' is already defined");
+            continue;
+        }
+        c.sim.materials.set(a, b, law);
+    }
+}
+
+
+//- Effective mass of the lightest particles of materials a and b (1 kg
+//  when neither has particles)
+double Reader::referenceMass(int a, int b) const
+{
+    const ParticleSet& ps = c.sim.particles;
+    double ma = inf, mb = inf;
+    for (std::size_t k = 0; k < ps.size(); ++k)
+    {
+        if (ps.material[k] == a) ma = std::min(ma, ps.mass[k]);
+        if (ps.material[k] == b) mb = std::min(mb, ps.mass[k]);
+    }
+    if (!std::isfinite(ma)) ma = mb;
+    if (!std::isfinite(mb)) mb = ma;
+    return std::isfinite(ma) ? ma*mb/(ma + mb) : 1.0;
+}
+
+
+//- The law of one schema-checked contactLaws entry, between materials a
+//  and b; false after reporting its problems
+bool Reader::contactLaw
+(
+    const json& o, const std::string& path, int a, int b, ContactLaw& law
+)
+{
+    const bool linear = modelFromName(o.at("model").get<std::string>())
+        == ContactModel::linearSpringDashpot;
+    const std::size_t before = p.size();
+    const std::vector<const char*> otherModel = linear
+        ? std::vector<const char*>{"youngsModulus", "poissonRatio"}
+        : std::vector<const char*>{"stiffness", "collisionTime",
+                                   "tangentialStiffnessRatio"};
+    for (const char* k : otherModel)
+    {
+        if (o.contains(k))
+        {
+            p.at(io::keyPath(path, k), linear ? "only for model hertzMindlin"
+                : "only for model linearSpringDashpot");
+        }
+    }
+    if (linear && o.contains("stiffness") == o.contains("collisionTime"))
+    {
+        p.at(path, "give exactly one of 'stiffness' and 'collisionTime'");
+    }
+    if (!linear && !o.contains("youngsModulus"))
+    {
+        p.at(path, "missing key 'youngsModulus'");
+    }
+    if (p.size() != before)
+    {
+        return false;
+    }
+    const double e = o.at("restitution").get<double>();
+    const double mu = num(o, "friction", 0.0);
+    try
+    {
+        const double ratio = num(o, "tangentialStiffnessRatio", 1.0/3.0);
+        const double nu = num(o, "poissonRatio", 0.3);
+        law = !linear
+            ? ContactLaw::hertzMindlinFromMaterials(num(o, "youngsModulus", 0),
+                  nu, num(o, "youngsModulus", 0), nu, e, mu)
+            : o.contains("stiffness")
+            ? ContactLaw::linearFromStiffness(num(o, "stiffness", 0), e, mu, ratio)
+            : ContactLaw::linearFromCollisionTime(num(o, "collisionTime", 0),
+                  e, referenceMass(a, b), mu, ratio);
+    }
+    catch (const InputError& err)
+    {
+        p.at(path, err.what());
+        return false;
+    }
+    law.rollingFriction = num(o, "rollingFriction", 0.0);
+    law.tangentialDamping = flag(o, "tangentialDamping", true);
+    law.noAttraction = flag(o, "noAttraction", false);
+    return true;
+}
+
+
+void Reader::walls()
+{
+    const json& w = root.contains("walls") ? root.at("walls") : json::array();
+    for (std::size_t i = 0; i < w.size(); ++i)
+    {
+        const json& o = w[i];
+        const std::string path = io::elementPath("walls", i);
+        const std::size_t before = p.size();
+        const int m = o.contains("material")
+            ? materialIndex(o.at("material").get<std::string>(),
+                            io::keyPath(path, "material"))
+            : 0;
+        const bool half = o.at("type").get<std::string>() == "halfPlane";
+        const Vec2 a = vec2(o.at(half ? "point" : "a"));
+        const Vec2 b = vec2(o.at(half ? "normal" : "b"));
+        if (half && !(b.norm() > 0.0))
+        {
+            p.at(io::keyPath(path, "normal"), "must be non-zero");
+        }
+        if (!half && !((b - a).norm() > 0.0))
+        {
+            p.at(path, "a and b must differ");
+        }
+        if (m < 0 || p.size() != before)
+        {
+            continue;
+        }
+        c.sim.walls.push_back
+        (
+            half ? Wall::halfPlane(a, b, m) : Wall::segment(a, b, m)
+        );
+        if (o.contains("velocity")) c.sim.walls.back().velocity = vec2(o.at("velocity"));
+    }
+}
+
+
+void Reader::output()
+{
+    if (!root.contains("output"))
+    {
+        return;
+    }
+    const json& o = root.at("output");
+    OutputSettings& out = c.output;
+    if (o.contains("directory")) out.directory = o.at("directory").get<std::string>();
+    out.interval = num(o, "interval", 0.0);
+    out.csv = flag(o, "csv", true);
+    out.hdf5 = flag(o, "hdf5", false);
+}
 
 } // namespace
 
@@ -198,12 +543,23 @@ CaseInput CaseInput::fromFile(const std::string& file)
     ss << is.rdbuf();
     const auto slash = file.find_last_of('/');
     return fromJson(ss.str(),
-        slash == std::string::npos ? "." : file.substr(0, slash));
+        slash == std::string::npos ? "." : file.substr(0, slash), file);
 }
 
 
-CaseInput CaseInput::fromJson(const std::string& text, const std::string& baseDir)
+CaseInput CaseInput::fromJson
+(
+    const std::string& text, const std::string& baseDir,
+    const std::string& fileName
+)
 {
+    io::Problems p(io::Wording::prefixed, fileName);
+    auto fail = [&p]()
+    {
+        std::string m = p.message();
+        m.pop_back();   // the last newline: the callers end the line
+        return InputError(m);
+    };
     json root;
     try
     {
@@ -211,347 +567,38 @@ CaseInput CaseInput::fromJson(const std::string& text, const std::string& baseDi
     }
     catch (const json::parse_error& e)
     {
-        throw InputError(std::string("case: invalid JSON: ") + e.what());
+        p.at("", std::string("invalid JSON: ") + e.what());
+        throw fail();
     }
-    const Obj top(root, "", {"domain", "gravity", "depth", "timeStep",
-        "endTime", "skin", "impactSpeed", "materials", "contactLaws",
-        "walls", "particles", "output", "overlapTolerance"});
-
+    io::check(root, caseSchema(), "", p);
+    checkShapes(root, p);
+    if (!p.empty())
+    {
+        throw fail();
+    }
     CaseInput c;
-    Simulation& sim = c.sim;
-
-    // domain
+    Reader r{root, baseDir, p, c, {}};
+    r.domain();
+    r.scalars();
+    r.materials();
+    r.particles();
+    r.contactLaws();
+    r.walls();
+    r.output();
+    if (!p.empty())
     {
-        const Obj d(top.at("domain"), "domain", {"min", "max", "periodic"});
-        sim.domain.lo = d.vec2("min");
-        sim.domain.hi = d.vec2("max");
-        if (!(sim.domain.hi.x() > sim.domain.lo.x()
-           && sim.domain.hi.y() > sim.domain.lo.y()))
-        {
-            throw InputError("domain.max: must exceed domain.min in x and y");
-        }
-        if (d.has("periodic"))
-        {
-            const json& p = d.at("periodic");
-            if (!p.is_array() || p.size() != 2 || !p[0].is_boolean()
-                || !p[1].is_boolean())
-            {
-                throw InputError("domain.periodic: must be [bool, bool]");
-            }
-            sim.domain.periodicX = p[0].get<bool>();
-            sim.domain.periodicY = p[1].get<bool>();
-        }
+        throw fail();
     }
-    if (top.has("gravity")) sim.gravity = top.vec2("gravity");
-    sim.particles.depth = top.num("depth", 1.0, 0.0, inf, true, false);
-    sim.dt = top.num("timeStep", 0.0, inf, true, false);
-    c.endTime = top.num("endTime", 0.0, 0.0, inf, false, false);
-    sim.skin = top.num("skin", 0.0, 0.0, inf, false, false);
-    sim.impactSpeed = top.num("impactSpeed", 1.0, 0.0, inf, true, false);
-    c.overlapTolerance =
-        top.num("overlapTolerance", 1e-6, 0.0, 1.0, false, false);
-
-    // materials
-    std::vector<double> density;
+    try
     {
-        const json& m = top.at("materials");
-        if (!m.is_array() || m.empty())
-        {
-            throw InputError("materials: must be a non-empty list");
-        }
-        for (std::size_t i = 0; i < m.size(); ++i)
-        {
-            const Obj o(m[i], indexed("materials", i), {"name", "density"});
-            const std::string name = o.str("name");
-            if (std::find(c.materialNames.begin(), c.materialNames.end(), name)
-                != c.materialNames.end())
-            {
-                throw InputError(o.path("name") + ": duplicate material '"
-                    + name + "'");
-            }
-            c.materialNames.push_back(name);
-            density.push_back(o.num("density", 0.0, inf, true, false));
-        }
+        // every material pair in use must have a law; dt checked
+        c.sim.setup();
     }
-    auto materialIndex = [&](const std::string& name, const std::string& path)
+    catch (const InputError& e)
     {
-        const auto it = std::find
-            (c.materialNames.begin(), c.materialNames.end(), name);
-        if (it == c.materialNames.end())
-        {
-            throw InputError(path + ": unknown material '" + name
-                + "'; did you mean '" + closestName(name, c.materialNames)
-                + "'?");
-        }
-        return static_cast<int>(it - c.materialNames.begin());
-    };
-
-    // particles
-    {
-        const Obj p(top.at("particles"), "particles",
-            {"file", "list", "material"});
-        const int mat = p.has("material")
-            ? materialIndex(p.str("material"), "particles.material") : 0;
-        std::vector<Vec2> x;
-        std::vector<double> d;
-        if (p.has("file") == p.has("list"))
-        {
-            throw InputError("particles: give exactly one of 'file' and "
-                "'list'");
-        }
-        if (p.has("file"))
-        {
-            std::string f = p.str("file");
-            if (!f.empty() && f[0] != '/') f = baseDir + "/" + f;
-            readCsv(f, x, d);
-        }
-        else
-        {
-            const json& l = p.at("list");
-            if (!l.is_array()) throw InputError("particles.list: must be a list");
-            for (std::size_t i = 0; i < l.size(); ++i)
-            {
-                const json& e = l[i];
-                if (!e.is_array() || e.size() != 3 || !e[0].is_number()
-                    || !e[1].is_number() || !e[2].is_number())
-                {
-                    throw InputError(indexed("particles.list", i)
-                        + ": must be [x, y, d]");
-                }
-                x.emplace_back(e[0].get<double>(), e[1].get<double>());
-                d.push_back(e[2].get<double>());
-            }
-        }
-        if (x.empty()) throw InputError("particles: no particles");
-        for (std::size_t i = 0; i < x.size(); ++i)
-        {
-            if (!(d[i] > 0.0))
-            {
-                throw InputError("particle " + std::to_string(i)
-                    + ": diameter must be > 0");
-            }
-            for (int k = 0; k < 2; ++k)
-            {
-                if (!sim.domain.periodic(k)
-                    && (x[i][k] < sim.domain.lo[k] || x[i][k] > sim.domain.hi[k]))
-                {
-                    std::ostringstream os;
-                    os << "particle " << i << " at (" << x[i].x() << ", "
-                       << x[i].y() << ") is outside the domain in "
-                       << (k == 0 ? "x" : "y");
-                    throw InputError(os.str());
-                }
-            }
-            sim.particles.add(x[i], d[i], density[mat], mat);
-        }
-        // overlapping initial particles
-        std::vector<std::string> bad;
-        int nBad = 0;
-        for (const auto& [i, j] : linkedCellPairs(sim.particles, sim.domain, 0.0))
-        {
-            const double dist =
-                sim.domain.minimumImage(x[j] - x[i]).norm();
-            const double ov = (0.5*(d[i] + d[j]) - dist)/std::min(d[i], d[j]);
-            if (ov > c.overlapTolerance)
-            {
-                ++nBad;
-                if (bad.size() < 5)
-                {
-                    std::ostringstream os;
-                    os << "(" << i << ", " << j << ") by " << ov << " d";
-                    bad.push_back(os.str());
-                }
-            }
-        }
-        if (nBad)
-        {
-            std::ostringstream os;
-            os << "particles: " << nBad << " initial pair"
-               << (nBad > 1 ? "s overlap" : " overlaps")
-               << " by more than overlapTolerance = " << c.overlapTolerance
-               << " d: " << join(bad) << (nBad > 5 ? ", ..." : "");
-            throw InputError(os.str());
-        }
+        p.add(e.what());
+        throw fail();
     }
-
-    // contact laws
-    {
-        const json& l = top.at("contactLaws");
-        if (!l.is_array() || l.empty())
-        {
-            throw InputError("contactLaws: must be a non-empty list");
-        }
-        for (std::size_t i = 0; i < l.size(); ++i)
-        {
-            const std::string path = indexed("contactLaws", i);
-            const Obj o(l[i], path, {"materials", "model", "stiffness",
-                "collisionTime", "restitution", "friction", "rollingFriction",
-                "tangentialStiffnessRatio", "tangentialDamping",
-                "noAttraction", "youngsModulus", "poissonRatio"});
-            const json& mp = o.at("materials");
-            if (!mp.is_array() || mp.size() != 2 || !mp[0].is_string()
-                || !mp[1].is_string())
-            {
-                throw InputError(o.path("materials")
-                    + ": must be [\"name\", \"name\"]");
-            }
-            const int a = materialIndex(mp[0].get<std::string>(),
-                o.path("materials"));
-            const int b = materialIndex(mp[1].get<std::string>(),
-                o.path("materials"));
-            ContactModel model;
-            try
-            {
-                model = modelFromName(o.str("model"));
-            }
-            catch (const InputError& e)
-            {
-                throw InputError(o.path("model") + ": " + e.what()
-                    + "; did you mean '" + closestName(o.str("model"),
-                    {"linearSpringDashpot", "hertzMindlin"}) + "'?");
-            }
-            const double e = o.num("restitution", 0.0, 1.0, true, false);
-            const double mu = o.num("friction", 0.0, 0.0, inf, false, false);
-            ContactLaw law;
-            if (model == ContactModel::linearSpringDashpot)
-            {
-                for (const char* k : {"youngsModulus", "poissonRatio"})
-                {
-                    if (o.has(k))
-                    {
-                        throw InputError(o.path(k)
-                            + ": only for model hertzMindlin");
-                    }
-                }
-                const double ratio = o.num("tangentialStiffnessRatio",
-                    1.0/3.0, 0.0, inf, true, false);
-                if (o.has("stiffness") == o.has("collisionTime"))
-                {
-                    throw InputError(path + ": give exactly one of "
-                        "'stiffness' and 'collisionTime'");
-                }
-                if (o.has("stiffness"))
-                {
-                    law = ContactLaw::linearFromStiffness
-                    (
-                        o.num("stiffness", 0.0, inf, true, false), e, mu, ratio
-                    );
-                }
-                else
-                {
-                    // reference: lightest particles of the two materials
-                    double ma = inf, mb = inf;
-                    for (std::size_t k = 0; k < sim.particles.size(); ++k)
-                    {
-                        const int mk = sim.particles.material[k];
-                        if (mk == a) ma = std::min(ma, sim.particles.mass[k]);
-                        if (mk == b) mb = std::min(mb, sim.particles.mass[k]);
-                    }
-                    if (!std::isfinite(ma)) ma = mb;
-                    if (!std::isfinite(mb)) mb = ma;
-                    const double meff = std::isfinite(ma)
-                        ? ma*mb/(ma + mb) : 1.0;
-                    law = ContactLaw::linearFromCollisionTime
-                    (
-                        o.num("collisionTime", 0.0, inf, true, false), e,
-                        meff, mu, ratio
-                    );
-                }
-            }
-            else
-            {
-                for (const char* k : {"stiffness", "collisionTime",
-                    "tangentialStiffnessRatio"})
-                {
-                    if (o.has(k))
-                    {
-                        throw InputError(o.path(k)
-                            + ": only for model linearSpringDashpot");
-                    }
-                }
-                const double E = o.num("youngsModulus", 0.0, inf, true, false);
-                const double nu =
-                    o.num("poissonRatio", 0.3, -1.0, 0.5, true, true);
-                law = ContactLaw::hertzMindlinFromMaterials(E, nu, E, nu, e, mu);
-            }
-            law.rollingFriction =
-                o.num("rollingFriction", 0.0, 0.0, inf, false, false);
-            law.tangentialDamping = o.flag("tangentialDamping", true);
-            law.noAttraction = o.flag("noAttraction", false);
-            if (sim.materials.has(a, b))
-            {
-                throw InputError(path + ": a law between '"
-                    + c.materialNames[a] + "' and '" + c.materialNames[b]
-                    + "' is already defined");
-            }
-            sim.materials.set(a, b, law);
-        }
-    }
-
-    // walls
-    if (top.has("walls"))
-    {
-        const json& w = top.at("walls");
-        if (!w.is_array()) throw InputError("walls: must be a list");
-        for (std::size_t i = 0; i < w.size(); ++i)
-        {
-            const std::string path = indexed("walls", i);
-            if (!w[i].is_object() || !w[i].contains("type"))
-            {
-                throw InputError(path + ": missing key 'type'");
-            }
-            const std::string type = w[i]["type"].is_string()
-                ? w[i]["type"].get<std::string>() : "";
-            if (type == "halfPlane")
-            {
-                const Obj o(w[i], path, {"type", "point", "normal",
-                    "material", "velocity"});
-                const int m = o.has("material")
-                    ? materialIndex(o.str("material"), o.path("material")) : 0;
-                const Vec2 n = o.vec2("normal");
-                if (!(n.norm() > 0.0))
-                {
-                    throw InputError(o.path("normal") + ": must be non-zero");
-                }
-                sim.walls.push_back(Wall::halfPlane(o.vec2("point"), n, m));
-                if (o.has("velocity")) sim.walls.back().velocity = o.vec2("velocity");
-            }
-            else if (type == "segment")
-            {
-                const Obj o(w[i], path, {"type", "a", "b", "material",
-                    "velocity"});
-                const int m = o.has("material")
-                    ? materialIndex(o.str("material"), o.path("material")) : 0;
-                if (!((o.vec2("b") - o.vec2("a")).norm() > 0.0))
-                {
-                    throw InputError(path + ": a and b must differ");
-                }
-                sim.walls.push_back(Wall::segment(o.vec2("a"), o.vec2("b"), m));
-                if (o.has("velocity")) sim.walls.back().velocity = o.vec2("velocity");
-            }
-            else
-            {
-                throw InputError(path + ".type: unknown wall type '" + type
-                    + "'; did you mean '" + closestName(type,
-                    {"halfPlane", "segment"}) + "'? (valid: halfPlane, "
-                    "segment)");
-            }
-        }
-    }
-
-    // output
-    if (top.has("output"))
-    {
-        const Obj o(top.at("output"), "output",
-            {"directory", "interval", "csv", "hdf5"});
-        c.output.directory = o.str("directory", c.output.directory);
-        c.output.interval = o.num("interval", 0.0, 0.0, inf, false, false);
-        c.output.csv = o.flag("csv", true);
-        c.output.hdf5 = o.flag("hdf5", false);
-    }
-
-    // every material pair in use must have a law; dt checked
-    sim.setup();
     return c;
 }
 

@@ -4,11 +4,14 @@ Class
 
 Description
     Reads a DEM case from JSON (nlohmann-json) into a ready Simulation,
-    validating every key: unknown keys are reported with the closest valid
-    name, values are range-checked with their path named (e.g.
+    validating every key (the schema of src/io/caseSchema.hpp): unknown
+    keys are reported with the closest valid name, values are type- and
+    range-checked with their path named (e.g.
     "contactLaws[0].restitution"), material names are resolved, and
     initial particles that overlap by more than overlapTolerance (relative
-    to the smaller diameter) are reported by index.
+    to the smaller diameter) are reported by index.  Every problem found
+    is reported at once, one line each (the key problems first, then those
+    of the values read).
 
 Usage
     \verbatim
@@ -50,6 +53,8 @@ SourceFiles
 
 #include "Simulation.hpp"
 
+#include "caseSchema.hpp"
+
 #include <string>
 #include <vector>
 
@@ -75,20 +80,17 @@ struct CaseInput
     //- overlapping initial pairs tolerated up to this fraction of d
     double overlapTolerance = 1e-6;
 
-    //- Parse and validate; throws InputError with the key path
+    //- Parse and validate; throws InputError listing every problem, one
+    //  line each with its key path (and fileName first, when given)
     static CaseInput fromJson(const std::string& text,
-        const std::string& baseDir = ".");
+        const std::string& baseDir = ".", const std::string& fileName = "");
     static CaseInput fromFile(const std::string& file);
 };
 
 
-//- Levenshtein distance (for "did you mean")
-int editDistance(const std::string& a, const std::string& b);
-
-//- Closest of the candidates to name
-std::string closestName
-(
-    const std::string& name, const std::vector<std::string>& candidates
-);
+//- Levenshtein distance and the closest of candidates to a name (for
+//  "did you mean"; src/io/caseSchema.hpp)
+using io::editDistance;
+using io::closestName;
 
 } // namespace dem

@@ -49,32 +49,17 @@
 #pragma once
 
 #include "collision/relaxation.hpp"
+#include "io/CaseError.hpp"
+#include "particles/ParticleInput.hpp"
+
+#include "caseSchema.hpp"
 
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace lbm
 {
-
-//- Every problem found in a case, one per line
-class CaseError : public std::runtime_error
-{
-public:
-    using std::runtime_error::runtime_error;
-};
-
-//- One particle as read, SI units (d is the real diameter)
-struct ParticleInput
-{
-    double x = 0.0;
-    double y = 0.0;
-    double d = 0.0;
-    double u = 0.0;
-    double v = 0.0;
-    double omega = 0.0;
-};
 
 struct CaseConfig
 {
@@ -125,22 +110,28 @@ struct CaseConfig
     int ny() const;
 };
 
-//- Levenshtein distance (for "did you mean")
-std::size_t editDistance(const std::string& a, const std::string& b);
+//- Levenshtein distance (for "did you mean"; src/io/caseSchema.hpp)
+using io::editDistance;
 
 //- Parse and validate a case given as JSON text; particle files are read
-//  relative to caseDirectory
+//  relative to caseDirectory; every problem line starts with fileName
+//  when it is given (readCase gives it)
 CaseConfig parseCase(const std::string& jsonText,
-                     const std::string& caseDirectory = ".");
+                     const std::string& caseDirectory = ".",
+                     const std::string& fileName = "");
 
 //- Read a case file
 CaseConfig readCase(const std::string& path);
 
-//- Read a particle CSV; throws CaseError naming the line
+//- Read a particle CSV (io/ParticleFile.cpp): columns x, y, d and
+//  optional u, v, omega named by a header line (or, without a header,
+//  in this order); '#' lines are comments.  Throws CaseError naming the
+//  file and line of every problem
 std::vector<ParticleInput> readParticleCsv(const std::string& path);
 
 //- Particle checks against the domain (inside, not touching pressure
-//  columns, overlaps); appends problems to errors, remarks to warnings
+//  columns, overlaps; io/ParticleFile.cpp); appends problems to errors,
+//  remarks to warnings
 void checkParticles(const CaseConfig& c, std::vector<std::string>& errors,
                     std::vector<std::string>& warnings);
 

@@ -1,6 +1,8 @@
 // Random sequential addition of disks (RandomPacking.hpp)
 #include "particles/RandomPacking.hpp"
 
+#include "io/CaseError.hpp"
+
 #include <cmath>
 #include <random>
 #include <sstream>

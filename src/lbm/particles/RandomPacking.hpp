@@ -13,10 +13,13 @@
     disks it placed, and such packings must come from a file (a DEM
     compaction).  The random numbers are mt19937_64 mapped to [0, 1) by
     the top 53 bits, so a seed gives the same packing on every platform.
+    Plain parameters in, particles out: the case reader (io/CaseConfig)
+    turns its keys into a RandomPackingInput and calls this, never the
+    other way round.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "io/CaseConfig.hpp"
+#include "particles/ParticleInput.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -41,7 +44,7 @@ struct RandomPackingInput
     long attemptsPerDisk = 20000;
 };
 
-//- Throws CaseError when the count cannot be reached
+//- Throws CaseError (io/CaseError.hpp) when the count cannot be reached
 std::vector<ParticleInput> randomPacking(const RandomPackingInput& in);
 
 } // namespace lbm
