@@ -83,14 +83,16 @@ TEST(Parallel, oneAndTwoThreadsBitwiseIdentical)
 #ifndef _OPENMP
     GTEST_SKIP() << "built without OpenMP";
 #else
+    // back to the caller's thread count however the test ends (skip,
+    // failed ASSERT), so later tests in this binary run as configured
+    struct RestoreThreads
+    {
+        const int saved = omp_get_max_threads();
+        ~RestoreThreads() { omp_set_num_threads(saved); }
+    } restoreThreads;
     // Two threads must really run (OMP_THREAD_LIMIT or OMP_DYNAMIC could
     // silently give one, and the comparison would prove nothing)
     omp_set_num_threads(2);
-    // back to one thread however the test ends (skip, failed ASSERT)
-    struct ResetThreads
-    {
-        ~ResetThreads() { omp_set_num_threads(1); }
-    } resetThreads;
     int team = 0;
     #pragma omp parallel
     {
