@@ -1,7 +1,9 @@
 #include "Simulation.hpp"
 
+#include "contact/PairContact.hpp"
 #include "core/Parallel.hpp"
 #include "integrator/VelocityVerlet.hpp"
+#include "walls/WallContact.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -180,175 +182,58 @@ void Simulation::computeForces()
 }
 
 
+namespace
+{
+
+//- Background viscous damping of one particle: F -= c m v, T -= c I omega
+inline void backgroundDamping
+(
+    double c, double m, double inertia, const Vec2& v, double omega,
+    Vec2& F, double& T
+)
+{
+    F -= c*m*v;
+    T -= c*inertia*omega;
+}
+
+} // namespace
+
+
 void Simulation::forces(bool kick)
 {
     if (forceHook) forceHook(*this);
-
-    ParticleSet& p = particles;
-    if (nlist_.constantsVersion() != p.version)
+    if (nlist_.constantsVersion() != particles.version)
     {
-        nlist_.updatePairConstants(p);
+        nlist_.updatePairConstants(particles);
     }
-    auto& pairs = nlist_.pairs();
-    const int np = static_cast<int>(pairs.size());
+    const int np = static_cast<int>(nlist_.pairs().size());
     pairResult_.resize(np);
     pairEnergy_.resize(np);
-    const double depth = p.depth;
-    const double h = dt;
-
-    // raw pointers: the loop body then needs no reloads through this
-    PairEntry* const pe = pairs.data();
-    const Vec2* const px = p.x.data();
-    const Vec2* const pv = p.v.data();
-    const double* const pw = p.omega.data();
-    const double* const pr = p.radius.data();
-    const int* const pmat = p.material.data();
-    PairResult* const res = pairResult_.data();
-    double* const outE = pairEnergy_.data();
-    const int* const lawOf = lawTable_.data();
-    const ContactLaw* const laws = materials.laws().data();
-    const int nMat = nMat_;
-    const bool oneLaw = materials.laws().size() == 1;
-    const bool perX = domain.periodicX;
-    const bool perY = domain.periodicY;
-    const double Lx = domain.length().x();
-    const double Ly = domain.length().y();
-
-    // the common case (one plain linear law) gets its own instantiation of
-    // the loops, without the per-pair branches on the law's options
-    const bool plainLinear = oneLaw && isPlainLinear(laws[0]);
-    const LinearCoeffs lin =
-        plainLinear ? linearCoeffs(laws[0]) : LinearCoeffs{};
-    // One pair: geometry, kernel; returns false if not in contact
-    auto pairKernel =
-        [=](auto plain, int q, Vec2& F, double& Ti, double& Tj) -> bool
+    const PairContact pairs
+    (
+        nlist_, particles, domain, materials, lawTable_.data(), nMat_, dt,
+        pairEnergy_.data()
+    );
+    const WallContact wallContacts
+    (
+        walls, wallHistory_, wallForce_, wallEnergy_, wallOverlap_,
+        particles, materials, lawTable_.data(), nMat_, dt
+    );
+    const int nb = splitForceBlocks(np);
+#ifdef _OPENMP
+    if (nb > 1)
     {
-        PairEntry& e = pe[q];
-        const int i = e.i;
-        const int j = e.j;
-        // scalar components (no Eigen temporaries: avoids store-forwarding
-        // stalls on the 16-byte reload)
-        double dx = px[j].x() - px[i].x();
-        double dy = px[j].y() - px[i].y();
-        if (perX) dx = Domain::wrapComponent(dx, Lx);
-        if (perY) dy = Domain::wrapComponent(dy, Ly);
-        const double dist2 = dx*dx + dy*dy;
-        const double rsum = pr[i] + pr[j];
-        if (dist2 >= rsum*rsum || dist2 == 0.0)
-        {
-            e.history = ContactHistory{};
-            outE[q] = 0.0;
-            return false;
-        }
-        const double dist = std::sqrt(dist2);
-        const double invDist = 1.0/dist;
-        const double nx = dx*invDist, ny = dy*invDist;   // n, t = perp(n)
-        const double delta = rsum - dist;
-        const double li = pr[i] - 0.5*delta;
-        const double lj = pr[j] - 0.5*delta;
-        const double wl = pw[i]*li + pw[j]*lj;
-        const double vx = pv[i].x() - pv[j].x() - wl*ny;
-        const double vy = pv[i].y() - pv[j].y() + wl*nx;
-        const ContactInput in
-        {
-            delta,
-            vx*nx + vy*ny,
-            -vx*ny + vy*nx,
-            pw[i] - pw[j],
-            e.meff,
-            e.reff,
-            depth,
-            h,
-            e.sqrtMeff,
-            rsum
-        };
-        ContactOutput out;
-        if constexpr (decltype(plain)::value)
-        {
-            out = contactForceLinear(lin, in, e.history);
-        }
-        else
-        {
-            const ContactLaw& law =
-                oneLaw ? laws[0] : laws[lawOf[pmat[i]*nMat + pmat[j]]];
-            out = contactForce(law, in, e.history);
-        }
-        F = Vec2(-out.normal*nx - out.tangential*ny,
-                 -out.normal*ny + out.tangential*nx);
-        Ti = li*out.tangential + out.rollingTorque;
-        Tj = lj*out.tangential - out.rollingTorque;
-        outE[q] = out.elasticEnergy;
-        return true;
-    };
+        #pragma omp parallel
+        forcePhases(pairs, wallContacts, nb, kick);
+        return;
+    }
+#endif
+    forcePhases(pairs, wallContacts, nb, kick);
+}
 
-    const int n = static_cast<int>(p.size());
-    const int nw = static_cast<int>(walls.size());
-    const double damp = viscousDamping;
-    const Vec2 g = gravity;
 
-    // Walls, background damping: the last contributions, in fixed order
-    const Wall* const wl = walls.data();
-    ContactHistory* const wHist = wallHistory_.data();
-    Vec2* const wForce = wallForce_.data();
-    double* const wEnergy = wallEnergy_.data();
-    double* const wOverlap = wallOverlap_.data();
-    const double* const pm = p.mass.data();
-    const double* const pinert = p.inertia.data();
-    const int nMatW = nMat_;
-    auto finishParticle = [=](int k, Vec2& F, double& T)
-    {
-        for (int w = 0; w < nw; ++w)
-        {
-            const std::size_t s = static_cast<std::size_t>(k)*nw + w;
-            const Wall& wall = wl[w];
-            Vec2 nrm;
-            const double dist = wall.distance(px[k], nrm);
-            const double delta = pr[k] - dist;
-            if (delta <= 0.0)
-            {
-                // the overlap is > 0 exactly while the record is in use
-                if (wOverlap[s] != 0.0)
-                {
-                    wHist[s] = ContactHistory{};
-                    wForce[s].setZero();
-                    wEnergy[s] = 0.0;
-                    wOverlap[s] = 0.0;
-                }
-                continue;
-            }
-            const Vec2 t = perp(nrm);
-            const double l = pr[k] - delta;
-            const Vec2 vrel = pv[k] + pw[k]*l*t - wall.velocity;
-            const ContactInput in
-            {
-                delta,
-                vrel.dot(nrm),
-                vrel.dot(t),
-                pw[k],
-                pm[k],
-                pr[k],
-                depth,
-                h,
-                -1.0,
-                pr[k]      // line contact of a disk on a flat
-            };
-            const ContactLaw& law =
-                laws[lawOf[pmat[k]*nMatW + wall.material]];
-            const ContactOutput out = contactForce(law, in, wHist[s]);
-            const Vec2 Fw = -out.normal*nrm + out.tangential*t;
-            F += Fw;
-            T += l*out.tangential + out.rollingTorque;
-            wForce[s] = -Fw;
-            wEnergy[s] = out.elasticEnergy;
-            wOverlap[s] = delta/pr[k];
-        }
-        if (damp > 0.0)
-        {
-            F -= damp*pm[k]*pv[k];
-            T -= damp*pinert[k]*pw[k];
-        }
-    };
-
+int Simulation::splitForceBlocks(int np)
+{
     // Blocks: the particles are split into nb contiguous index ranges,
     // nb fixed by the system size (never by the thread count).  Pairs are
     // sorted by i, so block b owns the contiguous pair range with i in it.
@@ -361,6 +246,8 @@ void Simulation::forces(bool kick)
     // With particles numbered by position (lattices, sorted packings) few
     // pairs cross blocks; in random order most do and their scatter is
     // serial (the kernels stay parallel).
+    const int n = static_cast<int>(particles.size());
+    const PairEntry* const pe = nlist_.pairs().data();
     const int nb = np > ompMinItems ? forceBlocks : 1;
     blockStart_.resize(nb + 1);
     pairStart_.resize(nb + 1);
@@ -379,102 +266,133 @@ void Simulation::forces(bool kick)
     blockStart_[nb] = n;
     pairStart_[nb] = np;
     if (static_cast<int>(crossing_.size()) < nb) crossing_.resize(nb);
+    return nb;
+}
 
+
+template<class Plain>
+void Simulation::pairBlock(const PairContact& pairs, Plain plain, int b)
+{
+    ParticleSet& p = particles;
+    const PairEntry* const pe = pairs.pe;
+    PairResult* const res = pairResult_.data();
     Vec2* const f = p.f.data();
     double* const tq = p.torque.data();
+    const double* const pm = p.mass.data();
     const Vec2* const pfe = p.fExt.data();
     const double* const pte = p.torqueExt.data();
+    const Vec2 g = gravity;
 
-    auto blockTask = [&](auto plain, int b)
+    // the block's particles start from gravity and the external load
+    const int k1 = blockStart_[b + 1];
+    for (int k = blockStart_[b]; k < k1; ++k)
     {
-        const int k1 = blockStart_[b + 1];
-        for (int k = blockStart_[b]; k < k1; ++k)
+        f[k] = pm[k]*g + pfe[k];
+        tq[k] = pte[k];
+    }
+    std::vector<int>& cross = crossing_[b].pairs;
+    cross.clear();
+    const int q1 = pairStart_[b + 1];
+    for (int q = pairStart_[b]; q < q1; ++q)
+    {
+        Vec2 F;
+        double Ti, Tj;
+        if (pairs(plain, q, F, Ti, Tj))
         {
-            f[k] = pm[k]*g + pfe[k];
-            tq[k] = pte[k];
-        }
-        std::vector<int>& cross = crossing_[b].pairs;
-        cross.clear();
-        const int q1 = pairStart_[b + 1];
-        for (int q = pairStart_[b]; q < q1; ++q)
-        {
-            Vec2 F;
-            double Ti, Tj;
-            if (pairKernel(plain, q, F, Ti, Tj))
+            const int i = pe[q].i, j = pe[q].j;
+            if (j < k1)
             {
-                const int i = pe[q].i, j = pe[q].j;
-                if (j < k1)
-                {
-                    res[q].F = F;
-                    f[i] += F;
-                    f[j] -= F;
-                    tq[i] += Ti;
-                    tq[j] += Tj;
-                }
-                else
-                {
-                    res[q] = PairResult{F, Ti, Tj};
-                    cross.push_back(q);
-                }
+                res[q].F = F;
+                f[i] += F;
+                f[j] -= F;
+                tq[i] += Ti;
+                tq[j] += Tj;
             }
             else
             {
-                res[q].F.setZero();
+                res[q] = PairResult{F, Ti, Tj};
+                cross.push_back(q);
             }
         }
-    };
-    auto crossingScatter = [&]
-    {
-        for (int b = 0; b < nb; ++b)
+        else
         {
-            for (const int q : crossing_[b].pairs)
-            {
-                const int i = pe[q].i, j = pe[q].j;
-                f[i] += res[q].F;
-                f[j] -= res[q].F;
-                tq[i] += res[q].Ti;
-                tq[j] += res[q].Tj;
-            }
+            res[q].F.setZero();
         }
-    };
-
-    // The three phases, written once.  Their worksharing directives are
-    // orphaned: inside the parallel region below they share the work; with
-    // one block (or without OpenMP) they run on the calling thread alone,
-    // in the same order, without the team start-up a parallel region costs
-    // even with a false if-clause (microseconds, see core/Parallel.hpp)
-    auto phases = [&]
-    {
-#ifdef _OPENMP
-        #pragma omp for schedule(static)
-#endif
-        for (int b = 0; b < nb; ++b)
-        {
-            if (plainLinear) blockTask(std::true_type{}, b);
-            else blockTask(std::false_type{}, b);
-        }
-#ifdef _OPENMP
-        #pragma omp single
-#endif
-        crossingScatter();
-#ifdef _OPENMP
-        #pragma omp for schedule(static)
-#endif
-        for (int k = 0; k < n; ++k)
-        {
-            finishParticle(k, f[k], tq[k]);
-            if (kick) VelocityVerlet::kick(p, 0.5*h, k);
-        }
-    };
-#ifdef _OPENMP
-    if (nb > 1)
-    {
-        #pragma omp parallel
-        phases();
-        return;
     }
+}
+
+
+void Simulation::scatterCrossingPairs(int nb)
+{
+    const PairEntry* const pe = nlist_.pairs().data();
+    const PairResult* const res = pairResult_.data();
+    Vec2* const f = particles.f.data();
+    double* const tq = particles.torque.data();
+    for (int b = 0; b < nb; ++b)
+    {
+        for (const int q : crossing_[b].pairs)
+        {
+            const int i = pe[q].i, j = pe[q].j;
+            f[i] += res[q].F;
+            f[j] -= res[q].F;
+            tq[i] += res[q].Ti;
+            tq[j] += res[q].Tj;
+        }
+    }
+}
+
+
+void Simulation::forcePhases
+(
+    const PairContact& pairs, const WallContact& wallContacts, int nb,
+    bool kick
+)
+{
+    // The three phases: pair blocks, crossing pairs, then per particle the
+    // walls, damping and (kick) the second half kick.  Their worksharing
+    // directives are orphaned: inside the parallel region of forces() they
+    // share the work; with one block (or without OpenMP) they run on the
+    // calling thread alone, in the same order, without the team start-up
+    // a parallel region costs even with a false if-clause
+    // (core/Parallel.hpp)
+    ParticleSet& p = particles;
+    const int n = static_cast<int>(p.size());
+    const bool plainLinear = pairs.plainLinear;
+    const double damp = viscousDamping;
+    const double h = dt;
+    Vec2* const f = p.f.data();
+    double* const tq = p.torque.data();
+    const double* const pm = p.mass.data();
+    const double* const pinert = p.inertia.data();
+    const Vec2* const pv = p.v.data();
+    const double* const pw = p.omega.data();
+#ifdef _OPENMP
+    #pragma omp for schedule(static)
 #endif
-    phases();
+    for (int b = 0; b < nb; ++b)
+    {
+        if (plainLinear) pairBlock(pairs, std::true_type{}, b);
+        else pairBlock(pairs, std::false_type{}, b);
+    }
+#ifdef _OPENMP
+    #pragma omp single
+#endif
+    scatterCrossingPairs(nb);
+#ifdef _OPENMP
+    #pragma omp for schedule(static)
+#endif
+    for (int k = 0; k < n; ++k)
+    {
+        wallContacts(k, f[k], tq[k]);
+        if (damp > 0.0)
+        {
+            backgroundDamping
+            (
+                damp, pm[k], pinert[k], pv[k], pw[k], f[k], tq[k]
+            );
+        }
+        if (kick) VelocityVerlet::kick(p, 0.5*h, k);
+    }
 }
 
 

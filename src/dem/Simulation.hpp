@@ -27,6 +27,10 @@ Description
     Above warnFraction t_c (default 1/20, ~20 steps per contact) it warns,
     above refuseFraction t_c (default 1/8) it throws.
 
+    The force loop (Simulation.cpp: forces() and its phases) gathers one
+    pair through contact/PairContact.hpp and one particle's walls through
+    walls/WallContact.hpp, both inlined.
+
 SourceFiles
     Simulation.cpp
 \*---------------------------------------------------------------------------*/
@@ -44,6 +48,9 @@ SourceFiles
 
 namespace dem
 {
+
+struct PairContact;
+struct WallContact;
 
 struct TimeStepPolicy
 {
@@ -123,6 +130,20 @@ private:
     //- computeForces(), with kick: and the second half kick of velocity
     //  Verlet applied to each particle as soon as its force is complete
     void forces(bool kick);
+    //- The pieces of forces() (Simulation.cpp): split the particles and
+    //  pairs into force blocks, returns their number
+    int splitForceBlocks(int np);
+    //- pair contacts of block b, scattered unless they cross blocks
+    template<class Plain>
+    void pairBlock(const PairContact& pairs, Plain plain, int b);
+    //- scatter of the pairs crossing blocks, in block and pair order
+    void scatterCrossingPairs(int nb);
+    //- all phases; orphaned OpenMP worksharing (inside or outside a team)
+    void forcePhases
+    (
+        const PairContact& pairs, const WallContact& wallContacts, int nb,
+        bool kick
+    );
 
     NeighbourList nlist_;
     double dispBound_ = 0.0;
@@ -142,7 +163,7 @@ private:
         double Tj;
     };
     std::vector<PairResult> pairResult_;
-    //- force blocks for large systems (see computeForces)
+    //- force blocks for large systems (see splitForceBlocks)
     static constexpr int forceBlocks = 4;
     std::vector<int> blockStart_, pairStart_;
     //- per block: pairs reaching into a later block (own cache lines)

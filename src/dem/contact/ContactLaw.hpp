@@ -28,9 +28,8 @@ Description
         A disk of depth h is a cylinder of length h; two disks (or a disk
         and a flat wall) touch along a line, so the 2D counterpart of Hertz
         is the plane-strain line contact (Johnson 1985, ch. 4, contact of
-        cylinders, pp. 99-104 as cited by others; the book itself was not
-        at hand, the formula was checked against two independent write-ups
-        of it, which differ only in the log constant, see below).
+        cylinders, pp. 99-104; write-ups of it differ only in the log
+        constant, see below).
         With P = F_n/h the load per unit depth [N/m], E* the effective
         modulus (1/E* = (1-nu1^2)/E1 + (1-nu2^2)/E2) and R* the effective
         radius, the contact half-width is a = sqrt(4 P R* / (pi E*)) and the
@@ -71,10 +70,10 @@ Description
         a power law F ~ delta^n it is n^(1/2) of the secant value, which for
         Hertz (n = 3/2) gives 0.904 of the tangent-stiffness dashpot, within
         1 % of the sqrt(5/6) = 0.913 that makes Tsuji et al.'s (1992)
-        Hertz dashpot (the one of LIGGGHTS) reproduce e.  Measured here
-        for the line contact: e within 0.2 % of the input for e = 0.3 - 0.9
-        over a decade of impact speed (tests/dem/TestHertz.cpp; with the
-        tangent stiffness alone e came out 1 - 4 % low).
+        Hertz dashpot (the one of LIGGGHTS) reproduce e.  For the line
+        contact this reproduces e for e = 0.3 - 0.9 over a decade of impact
+        speed (tests/dem/TestHertz.cpp; a dashpot on the tangent stiffness
+        alone damps too much).
         Collision time: the elastic contact duration
             t_c = 2 int_0^delta_max d delta / sqrt(v^2 - 2 U(delta)/m_h*),
         m_h* = m* / h, U(delta) = pi E* L^2 u(p), u = p^2 (ln(4/p)/2 - 3/4)

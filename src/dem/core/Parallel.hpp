@@ -1,9 +1,9 @@
 /*---------------------------------------------------------------------------*\
     Parallel.hpp -- parallelFor(n, body): an OpenMP static-schedule loop for
-    long loops, a plain loop for short ones (GOMP's team start-up costs
-    microseconds even with a false if-clause).  Bodies must only write
-    their own index's data, so the result does not depend on the branch
-    or on the thread count.
+    long loops, a plain loop for short ones (GOMP starts up a team even
+    with a false if-clause).  Bodies must only write their own index's
+    data, so the result does not depend on the branch or on the thread
+    count.
 \*---------------------------------------------------------------------------*/
 #pragma once
 

@@ -1,6 +1,8 @@
 #include "neighbour/NeighbourList.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 namespace dem
 {
@@ -12,6 +14,83 @@ int cellIndex(double x, double lo, double h, int n)
 {
     int c = static_cast<int>(std::floor((x - lo)/h));
     return std::clamp(c, 0, n - 1);
+}
+
+//- Particles sorted into a grid of cells at least cut wide
+struct CellGrid
+{
+    int nc[2];
+    double h[2];
+    //- cell of each particle; cell c holds members[start[c] .. start[c+1])
+    std::vector<int> cellOf, start, members;
+};
+
+CellGrid binParticles(const ParticleSet& p, const Domain& dom, double cut)
+{
+    const int n = static_cast<int>(p.size());
+    const Vec2 L = dom.length();
+    CellGrid g;
+    // At most ~2 cells per particle and per direction
+    const int maxCells = std::max(1, static_cast<int>(std::sqrt(4.0*n)));
+    for (int d = 0; d < 2; ++d)
+    {
+        g.nc[d] = std::clamp(static_cast<int>(L[d]/cut), 1, maxCells);
+        g.h[d] = L[d]/g.nc[d];
+    }
+
+    // Counting sort of the particles into cells (stable: ascending index)
+    const int ncell = g.nc[0]*g.nc[1];
+    g.cellOf.resize(n);
+    g.start.assign(ncell + 1, 0);
+    g.members.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+        Vec2 xi = p.x[i];
+        dom.wrap(xi);
+        const int cx = cellIndex(xi.x(), dom.lo.x(), g.h[0], g.nc[0]);
+        const int cy = cellIndex(xi.y(), dom.lo.y(), g.h[1], g.nc[1]);
+        g.cellOf[i] = cx + g.nc[0]*cy;
+        ++g.start[g.cellOf[i] + 1];
+    }
+    for (int c = 0; c < ncell; ++c) g.start[c + 1] += g.start[c];
+    std::vector<int> fill(g.start.begin(), g.start.end() - 1);
+    for (int i = 0; i < n; ++i) g.members[fill[g.cellOf[i]]++] = i;
+    return g;
+}
+
+//- The distinct cells around cell (cx, cy), itself included, ascending
+void neighbourCells
+(
+    const CellGrid& g, const Domain& dom, int cx, int cy,
+    std::vector<int>& nbCells
+)
+{
+    const int* const nc = g.nc;
+    nbCells.clear();
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+        int y = cy + dy;
+        if (y < 0 || y >= nc[1])
+        {
+            if (!dom.periodicY) continue;
+            y = (y + nc[1]) % nc[1];
+        }
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+            int x = cx + dx;
+            if (x < 0 || x >= nc[0])
+            {
+                if (!dom.periodicX) continue;
+                x = (x + nc[0]) % nc[0];
+            }
+            nbCells.push_back(x + nc[0]*y);
+        }
+    }
+    std::sort(nbCells.begin(), nbCells.end());
+    nbCells.erase
+    (
+        std::unique(nbCells.begin(), nbCells.end()), nbCells.end()
+    );
 }
 
 } // namespace
@@ -38,71 +117,22 @@ std::vector<std::pair<int, int>> linkedCellPairs
                 + " must be at least twice the largest diameter + skin");
         }
     }
-    // At most ~2 cells per particle and per direction
-    const int maxCells = std::max(1, static_cast<int>(std::sqrt(4.0*n)));
-    int nc[2];
-    double h[2];
-    for (int d = 0; d < 2; ++d)
-    {
-        nc[d] = std::clamp(static_cast<int>(L[d]/cut), 1, maxCells);
-        h[d] = L[d]/nc[d];
-    }
+    const CellGrid g = binParticles(p, dom, cut);
 
-    // Counting sort of the particles into cells (stable: ascending index)
-    const int ncell = nc[0]*nc[1];
-    std::vector<int> cellOf(n), start(ncell + 1, 0), members(n);
-    for (int i = 0; i < n; ++i)
-    {
-        Vec2 xi = p.x[i];
-        dom.wrap(xi);
-        const int cx = cellIndex(xi.x(), dom.lo.x(), h[0], nc[0]);
-        const int cy = cellIndex(xi.y(), dom.lo.y(), h[1], nc[1]);
-        cellOf[i] = cx + nc[0]*cy;
-        ++start[cellOf[i] + 1];
-    }
-    for (int c = 0; c < ncell; ++c) start[c + 1] += start[c];
-    {
-        std::vector<int> fill(start.begin(), start.end() - 1);
-        for (int i = 0; i < n; ++i) members[fill[cellOf[i]]++] = i;
-    }
-
+    // pairs (i, j > i) within r_i + r_j + skin, sorted by i then j
     std::vector<int> nbCells;
     std::vector<int> segment;
     for (int i = 0; i < n; ++i)
     {
-        const int cx = cellOf[i] % nc[0];
-        const int cy = cellOf[i] / nc[0];
-        nbCells.clear();
-        for (int dy = -1; dy <= 1; ++dy)
-        {
-            int y = cy + dy;
-            if (y < 0 || y >= nc[1])
-            {
-                if (!dom.periodicY) continue;
-                y = (y + nc[1]) % nc[1];
-            }
-            for (int dx = -1; dx <= 1; ++dx)
-            {
-                int x = cx + dx;
-                if (x < 0 || x >= nc[0])
-                {
-                    if (!dom.periodicX) continue;
-                    x = (x + nc[0]) % nc[0];
-                }
-                nbCells.push_back(x + nc[0]*y);
-            }
-        }
-        std::sort(nbCells.begin(), nbCells.end());
-        nbCells.erase
-        (
-            std::unique(nbCells.begin(), nbCells.end()), nbCells.end()
-        );
+        const int cx = g.cellOf[i] % g.nc[0];
+        const int cy = g.cellOf[i] / g.nc[0];
+        neighbourCells(g, dom, cx, cy, nbCells);
         segment.clear();
         for (int c : nbCells)
         {
-            for (int k = start[c]; k < start[c + 1]; ++k)
+            for (int k = g.start[c]; k < g.start[c + 1]; ++k)
             {
-                const int j = members[k];
+                const int j = g.members[k];
                 if (j <= i) continue;
                 const double rc = p.radius[i] + p.radius[j] + skin;
                 const Vec2 d = dom.minimumImage(p.x[j] - p.x[i]);

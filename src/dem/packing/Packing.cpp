@@ -109,18 +109,32 @@ Packing finish
 
 // * * * * * * * * * * * * * * * Compaction  * * * * * * * * * * * * * * * //
 
-Packing compaction(const PackingRequest& r)
+//- No net momentum (a drifting gas piles up against a wall), fixed r.m.s.
+//  speed vRms
+void thermostat(Simulation& sim, int count, double vRms)
 {
-    Uniform u(r.seed);
-    const Domain& box = r.box;
-    const std::vector<double> d = diameters(r, u);
-    const double phi = solidFraction(d, box.area());
-    const double s0 = std::sqrt(std::min(1.0, 0.2/phi));
+    Vec2 mean = Vec2::Zero();
+    for (const Vec2& v : sim.particles.v) mean += v;
+    mean /= double(count);
+    for (Vec2& v : sim.particles.v) v -= mean;
+    double v2 = 0.0;
+    for (const Vec2& v : sim.particles.v) v2 += v.squaredNorm();
+    if (v2 <= 0.0) return;
+    const double scale = vRms*std::sqrt(count/v2);
+    for (Vec2& v : sim.particles.v) v *= scale;
+}
 
-    Simulation sim;
+//- The disks of diameters d at uniform random positions in the box,
+//  radii scaled by s0, and the box walls
+void placeGas
+(
+    Simulation& sim, const PackingRequest& r, const std::vector<double>& d,
+    double s0, double rho, Uniform& u
+)
+{
+    const Domain& box = r.box;
     sim.domain = box;
     sim.warn = [](const std::string&) {};
-    const double rho = 1000.0;
     for (int i = 0; i < r.count; ++i)
     {
         const double ri = 0.5*d[i];
@@ -135,6 +149,57 @@ Packing compaction(const PackingRequest& r)
         sim.particles.setRadius(i, s0*0.5*d[i]);
     }
     addBoxWalls(sim, box, true);
+}
+
+//- Radii grown linearly from s0 d/2 to d/2 over nGrow steps of the hot gas
+void grow
+(
+    Simulation& sim, const PackingRequest& r, const std::vector<double>& d,
+    double s0, double vRms, long nGrow
+)
+{
+    // radii grow every 10 steps (increments of ~1e-4 d)
+    for (long s = 1; s <= nGrow; ++s)
+    {
+        if (s % 10 == 0 || s == nGrow)
+        {
+            const double scale = s0 + (1.0 - s0)*double(s)/double(nGrow);
+            for (int i = 0; i < r.count; ++i)
+            {
+                sim.particles.setRadius(i, scale*0.5*d[i]);
+            }
+        }
+        sim.step();
+        if (s % 50 == 0) thermostat(sim, r.count, vRms);
+    }
+}
+
+//- Damped steps, 200 at a time, until the overlaps are within tolerance
+//  (or maxRelaxSteps); returns the number of steps
+long relax(Simulation& sim, const PackingRequest& r)
+{
+    double ov = sim.maxRelativeOverlap();
+    long steps = 0;
+    while (ov > 2.0*r.overlapTolerance && steps < r.maxRelaxSteps)
+    {
+        for (int k = 0; k < 200; ++k) sim.step();
+        steps += 200;
+        ov = sim.maxRelativeOverlap();
+    }
+    return steps;
+}
+
+Packing compaction(const PackingRequest& r)
+{
+    Uniform u(r.seed);
+    const Domain& box = r.box;
+    const std::vector<double> d = diameters(r, u);
+    const double phi = solidFraction(d, box.area());
+    const double s0 = std::sqrt(std::min(1.0, 0.2/phi));
+
+    Simulation sim;
+    const double rho = 1000.0;
+    placeGas(sim, r, d, s0, rho, u);
 
     // Lubachevsky-Stillinger-like growth in a hot gas: elastic (e = 1; an
     // inelastic gas clusters), frictionless, purely repulsive contacts (a
@@ -151,8 +216,9 @@ Packing compaction(const PackingRequest& r)
     sim.viscousDamping = 0.0;
     // a wide skin: the hot gas moves 0.01 d per step
     sim.skin = 0.4*dMin;
-    // r.m.s. speed from growthSpeed (default 0.2 d / t_c: collision
-    // overlaps ~ 6 % of d during growth, removed by the final relaxation)
+    // r.m.s. speed from growthSpeed (default 0.2 d / t_c: collisions
+    // overlap by a few per cent of d during growth, removed by the final
+    // relaxation)
     const double vRms = r.growthSpeed*dMin/tc;
     for (int i = 0; i < r.count; ++i)
     {
@@ -160,22 +226,7 @@ Packing compaction(const PackingRequest& r)
         sim.particles.v[i] = vRms*Vec2(std::cos(phiA), std::sin(phiA));
     }
     sim.setup();
-    // no net momentum (a drifting gas piles up against a wall), fixed
-    // r.m.s. speed
-    auto thermostat = [&]
-    {
-        Vec2 mean = Vec2::Zero();
-        for (const Vec2& v : sim.particles.v) mean += v;
-        mean /= double(r.count);
-        for (Vec2& v : sim.particles.v) v -= mean;
-        double v2 = 0.0;
-        for (const Vec2& v : sim.particles.v) v2 += v.squaredNorm();
-        if (v2 <= 0.0) return;
-        const double scale = vRms*std::sqrt(r.count/v2);
-        for (Vec2& v : sim.particles.v) v *= scale;
-    };
-
-    thermostat();
+    thermostat(sim, r.count, vRms);
     sim.setup();
 
     // growth: linear in time over nGrow steps
@@ -189,32 +240,11 @@ Packing compaction(const PackingRequest& r)
         : std::max(4000L, static_cast<long>(5.0*crossing));
     say(r, "compaction: growing " + std::to_string(r.count)
         + " disks to solid fraction " + std::to_string(phi));
-    // radii grow every 10 steps (increments of ~1e-4 d)
-    for (long s = 1; s <= nGrow; ++s)
-    {
-        if (s % 10 == 0 || s == nGrow)
-        {
-            const double scale = s0 + (1.0 - s0)*double(s)/double(nGrow);
-            for (int i = 0; i < r.count; ++i)
-            {
-                sim.particles.setRadius(i, scale*0.5*d[i]);
-            }
-        }
-        sim.step();
-        if (s % 50 == 0) thermostat();
-    }
+    grow(sim, r, d, s0, vRms, nGrow);
     // at rest: stop the gas, damp, push the remaining overlaps out
     for (Vec2& v : sim.particles.v) v.setZero();
     sim.viscousDamping = 0.5/tc;
-    // relaxation
-    double ov = sim.maxRelativeOverlap();
-    long relax = 0;
-    while (ov > 2.0*r.overlapTolerance && relax < r.maxRelaxSteps)
-    {
-        for (int k = 0; k < 200; ++k) sim.step();
-        relax += 200;
-        ov = sim.maxRelativeOverlap();
-    }
+    const long relaxSteps = relax(sim, r);
     Packing p = finish(sim, r, box, "compaction");
     if (p.maxOverlap > r.overlapTolerance)
     {
@@ -223,7 +253,7 @@ Packing compaction(const PackingRequest& r)
            << phi << " (porosity " << p.porosity << ", hydrodynamic porosity "
            << p.hydroPorosity << " with d_h = " << r.hydroFactor
            << " d): largest overlap " << p.maxOverlap
-           << " d after " << relax << " relaxation steps exceeds the "
+           << " d after " << relaxSteps << " relaxation steps exceeds the "
            << "tolerance " << r.overlapTolerance
            << " d; random disk packings jam near solid fraction 0.82-0.84";
         throw UnreachableTarget(os.str());
