@@ -84,29 +84,27 @@ dem::Packing packWithEndGap
     return p;
 }
 
-} // namespace
-
-
-int main(int argc, char** argv)
+//- Everything the command line sets
+struct Options
 {
-    CLI::App app
-    {
-        "demPack: deterministic 2D disk packings (CSV x,y,d) for the LBM "
-        "solver"
-    };
     dem::PackingRequest r;
     std::string method = "compaction", periodic = "y", output, table1Dir;
     double length = 0.08, height = 0.02;
     bool verbose = false;
     double endGap = -1.0;   // < 0: default (0, or 3e-4 m for --seed-table1)
-    app.add_option("--method", method, "compaction | deposition")
+};
+
+void addOptions(CLI::App& app, Options& o)
+{
+    dem::PackingRequest& r = o.r;
+    app.add_option("--method", o.method, "compaction | deposition")
         ->check(CLI::IsMember({"compaction", "deposition"}))
         ->capture_default_str();
-    app.add_option("--length", length, "box length in x [m]")
+    app.add_option("--length", o.length, "box length in x [m]")
         ->check(CLI::PositiveNumber)->capture_default_str();
-    app.add_option("--height", height, "box height in y [m]")
+    app.add_option("--height", o.height, "box height in y [m]")
         ->check(CLI::PositiveNumber)->capture_default_str();
-    app.add_option("--periodic", periodic,
+    app.add_option("--periodic", o.periodic,
         "periodic directions: none | x | y | xy (others have walls)")
         ->check(CLI::IsMember({"none", "x", "y", "xy"}))
         ->capture_default_str();
@@ -128,88 +126,112 @@ int main(int argc, char** argv)
         ->check(CLI::PositiveNumber)->capture_default_str();
     app.add_option("--friction", r.friction, "deposition: friction")
         ->check(CLI::NonNegativeNumber)->capture_default_str();
-    app.add_option("-o,--output", output, "output CSV file");
-    app.add_option("--seed-table1", table1Dir,
+    app.add_option("-o,--output", o.output, "output CSV file");
+    app.add_option("--seed-table1", o.table1Dir,
         "write the seed paper's seven Table 1 packings into this folder");
-    app.add_option("--end-gap", endGap,
+    app.add_option("--end-gap", o.endGap,
         "with walls in x: keep disks this far from x = 0 and x = length [m]"
         " (default 0; 3e-4 = 3 LBM cells of 0.1 mm for --seed-table1, so"
         " that lbmImb2D's pressure inlet/outlet accept the packing);"
         " porosity is still reported over the whole box")
         ->check(CLI::NonNegativeNumber);
-    app.add_flag("-v,--verbose", verbose, "progress messages");
+    app.add_flag("-v,--verbose", o.verbose, "progress messages");
+}
+
+//- The seed paper's seven Table 1 packings into o.table1Dir
+int writeSeedTable1(const Options& o)
+{
+    std::filesystem::create_directories(o.table1Dir);
+    struct Row { int n; double d; };
+    const Row rows[] = {{332, 2e-3}, {215, 2e-3}, {144, 2e-3},
+        {70, 2e-3}, {570, 1e-3}, {63, 3e-3}, {35, 4e-3}};
+    double total = 0.0, total2mm = 0.0;
+    for (const Row& row : rows)
+    {
+        dem::PackingRequest q = o.r;
+        q.box.lo = dem::Vec2(0.0, 0.0);
+        q.box.hi = dem::Vec2(0.08, 0.02);
+        q.box.periodicX = false;
+        q.box.periodicY = true;
+        q.count = row.n;
+        q.diameter = row.d;
+        q.targetPorosity = -1.0;
+        q.hydroFactor = 0.85;
+        double sec;
+        const dem::Packing p = packWithEndGap
+        (
+            q, 0.08, 0.02, o.endGap < 0.0 ? 3e-4 : o.endGap, sec
+        );
+        const std::string file = o.table1Dir + "/table1_d"
+            + std::to_string(int(std::lround(row.d*1e3))) + "mm_N"
+            + std::to_string(row.n) + ".csv";
+        dem::writeCsv(file, p);
+        report(p, sec, file);
+        total += sec;
+        if (row.d == 2e-3) total2mm += sec;
+    }
+    std::printf("wall time: %.2f s for the four d = 2 mm packings, "
+        "%.2f s for all seven\n", total2mm, total);
+    return 0;
+}
+
+//- One packing as the options ask, into o.output
+int writePacking(Options& o)
+{
+    if (o.output.empty())
+    {
+        std::cerr << "demPack: --output is required (or --seed-table1)\n";
+        return 1;
+    }
+    dem::PackingRequest& r = o.r;
+    r.method = o.method == "compaction"
+        ? dem::PackingRequest::Method::compaction
+        : dem::PackingRequest::Method::deposition;
+    r.box.lo = dem::Vec2(0.0, 0.0);
+    r.box.hi = dem::Vec2(o.length, o.height);
+    r.box.periodicX = o.periodic == "x" || o.periodic == "xy";
+    r.box.periodicY = o.periodic == "y" || o.periodic == "xy";
+    double sec;
+    const dem::Packing p =
+        packWithEndGap(r, o.length, o.height, std::max(o.endGap, 0.0), sec);
+    dem::writeCsv(o.output, p);
+    report(p, sec, o.output);
+    if (r.targetPorosity >= 0.0)
+    {
+        const double err =
+            std::abs(p.hydroPorosity - r.targetPorosity)/r.targetPorosity;
+        if (err > 0.005)
+        {
+            std::printf("note: porosity %.5f differs from the target "
+                "%.5f by %.2f %% (the count is an integer; give --count "
+                "and --porosity to solve the diameter exactly)\n",
+                p.hydroPorosity, r.targetPorosity, 100.0*err);
+        }
+    }
+    return 0;
+}
+
+} // namespace
+
+
+int main(int argc, char** argv)
+{
+    CLI::App app
+    {
+        "demPack: deterministic 2D disk packings (CSV x,y,d) for the LBM "
+        "solver"
+    };
+    Options o;
+    addOptions(app, o);
     CLI11_PARSE(app, argc, argv);
 
-    if (verbose)
+    if (o.verbose)
     {
-        r.log = [](const std::string& s) { std::cerr << s << '\n'; };
+        o.r.log = [](const std::string& s) { std::cerr << s << '\n'; };
     }
     try
     {
-        if (!table1Dir.empty())
-        {
-            std::filesystem::create_directories(table1Dir);
-            struct Row { int n; double d; };
-            const Row rows[] = {{332, 2e-3}, {215, 2e-3}, {144, 2e-3},
-                {70, 2e-3}, {570, 1e-3}, {63, 3e-3}, {35, 4e-3}};
-            double total = 0.0, total2mm = 0.0;
-            for (const Row& row : rows)
-            {
-                dem::PackingRequest q = r;
-                q.box.lo = dem::Vec2(0.0, 0.0);
-                q.box.hi = dem::Vec2(0.08, 0.02);
-                q.box.periodicX = false;
-                q.box.periodicY = true;
-                q.count = row.n;
-                q.diameter = row.d;
-                q.targetPorosity = -1.0;
-                q.hydroFactor = 0.85;
-                double sec;
-                const dem::Packing p = packWithEndGap
-                (
-                    q, 0.08, 0.02, endGap < 0.0 ? 3e-4 : endGap, sec
-                );
-                const std::string file = table1Dir + "/table1_d"
-                    + std::to_string(int(std::lround(row.d*1e3))) + "mm_N"
-                    + std::to_string(row.n) + ".csv";
-                dem::writeCsv(file, p);
-                report(p, sec, file);
-                total += sec;
-                if (row.d == 2e-3) total2mm += sec;
-            }
-            std::printf("wall time: %.2f s for the four d = 2 mm packings, "
-                "%.2f s for all seven\n", total2mm, total);
-            return 0;
-        }
-        if (output.empty())
-        {
-            std::cerr << "demPack: --output is required (or --seed-table1)\n";
-            return 1;
-        }
-        r.method = method == "compaction"
-            ? dem::PackingRequest::Method::compaction
-            : dem::PackingRequest::Method::deposition;
-        r.box.lo = dem::Vec2(0.0, 0.0);
-        r.box.hi = dem::Vec2(length, height);
-        r.box.periodicX = periodic == "x" || periodic == "xy";
-        r.box.periodicY = periodic == "y" || periodic == "xy";
-        double sec;
-        const dem::Packing p =
-            packWithEndGap(r, length, height, std::max(endGap, 0.0), sec);
-        dem::writeCsv(output, p);
-        report(p, sec, output);
-        if (r.targetPorosity >= 0.0)
-        {
-            const double err =
-                std::abs(p.hydroPorosity - r.targetPorosity)/r.targetPorosity;
-            if (err > 0.005)
-            {
-                std::printf("note: porosity %.5f differs from the target "
-                    "%.5f by %.2f %% (the count is an integer; give --count "
-                    "and --porosity to solve the diameter exactly)\n",
-                    p.hydroPorosity, r.targetPorosity, 100.0*err);
-            }
-        }
+        return o.table1Dir.empty() ? writePacking(o) : writeSeedTable1(o);
     }
     catch (const dem::UnreachableTarget& e)
     {
@@ -221,5 +243,4 @@ int main(int argc, char** argv)
         std::cerr << "demPack: " << e.what() << '\n';
         return 1;
     }
-    return 0;
 }

@@ -210,6 +210,117 @@ std::string coeffsDictionary(const PowerLawFit& f, const std::string& source)
     return os.str();
 }
 
+//- The options of both subcommands
+struct FitOptions
+{
+    std::string input, output, diameter = "d", write = "fixed";
+    double fixC = -1.0;
+};
+
+//- Declares the subcommands table1 and csv; returns table1
+CLI::App* addSubcommands(CLI::App& app, FitOptions& o)
+{
+    const char* env = std::getenv("CFDDEM2D_DIR");
+    std::string table1Default =
+        env ? std::string(env) + "/validation/seedTable1/table1.csv"
+            : std::string("validation/seedTable1/table1.csv");
+
+    CLI::App* table1 = app.add_subcommand
+    (
+        "table1", "fit the seed paper's Table 1 (LBM drag per particle)"
+    );
+    table1->add_option("-i,--input", o.input, "Table 1 CSV")->default_val(table1Default);
+    table1->add_option
+    (
+        "--diameter", o.diameter,
+        "diameter in C_D and Re: d (the paper's d_p) or dh (0.85 d)"
+    )->check(CLI::IsMember({"d", "dh"}))->capture_default_str();
+
+    CLI::App* csv = app.add_subcommand
+    (
+        "csv", "fit a CSV of resolved data (alphaF d rho mu force, u_interstitial or u_superficial)"
+    );
+    csv->add_option("-i,--input", o.input, "data CSV")->required();
+
+    for (CLI::App* sub : {table1, csv})
+    {
+        sub->add_option("--fix-c", o.fixC, "value of c in the fixed-c fit")->capture_default_str();
+        sub->add_option("-o,--output", o.output, "write powerLawCoeffs here ('-': stdout)");
+        sub->add_option("--write", o.write, "which fit -o writes")
+            ->check(CLI::IsMember({"fixed", "free"}))->capture_default_str();
+    }
+    return table1;
+}
+
+//- The seed's law on the same points, for a like-for-like R^2
+void printSeedOnPoints(const std::vector<FitPoint>& pts)
+{
+    double ssrLog = 0, sstLog = 0, mean = 0;
+    for (const FitPoint& q : pts) mean += std::log(q.Cd)/pts.size();
+    for (const FitPoint& q : pts)
+    {
+        const double r = std::log(q.Cd) - std::log(powerLawCd(seedA, seedB, seedC, q.alphaF, q.Re));
+        ssrLog += r*r;
+        sstLog += (std::log(q.Cd) - mean)*(std::log(q.Cd) - mean);
+    }
+    std::printf("  on these points its R^2 of ln C_D = %.4f\n", 1 - ssrLog/sstLog);
+}
+
+//- Writes the fit chosen by --write to --output (InputError if c < -1)
+void writeChosenFit
+(
+    const FitOptions& o, const PowerLawFit& freeFit, const PowerLawFit& fixedFit
+)
+{
+    const PowerLawFit& chosen = o.write == "free" ? freeFit : fixedFit;
+    if (chosen.c.value < -1.0)
+    {
+        throw InputError
+        (
+            "the " + o.write + " fit has c = " + std::to_string(chosen.c.value)
+          + " < -1, which the drag library rejects (K unbounded at zero slip);"
+            " write the fixed-c fit instead (--write fixed)"
+        );
+    }
+    io::AtomicOutput out(o.output);
+    out.write(coeffsDictionary(chosen, o.input));
+    out.commit();
+    if (o.output != "-")
+    {
+        std::printf("\nWrote the %s fit to %s\n", o.write.c_str(), o.output.c_str());
+    }
+}
+
+//- Both fits of the points, printed beside the seed paper's; -o written
+void runFit(const FitOptions& o, bool table1)
+{
+    const std::vector<FitPoint> pts =
+        table1 ? table1Points(o.input, o.diameter) : csvPoints(o.input);
+
+    const PowerLawFit freeFit = fitPowerLaw(pts);
+    const PowerLawFit fixedFit = fitPowerLaw(pts, o.fixC);
+
+    std::printf("dragFit: C_D = a eps^b Re^c on %zu points of %s\n\n", pts.size(), o.input.c_str());
+    printFit("c free", freeFit);
+    std::printf("\n");
+    char title[64];
+    std::snprintf(title, sizeof title, "c fixed at %g", o.fixC);
+    printFit(title, fixedFit);
+    std::printf
+    (
+        "\nSeed paper, Eq. 23: a = %g, b = %g, c = %g, R^2 = %.3f (its R^2 definition is not stated)\n",
+        seedA, seedB, seedC, seedR2
+    );
+    if (table1)
+    {
+        printSeedOnPoints(pts);
+    }
+    if (!o.output.empty())
+    {
+        writeChosenFit(o, freeFit, fixedFit);
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -222,39 +333,8 @@ int main(int argc, char** argv)
     };
     app.require_subcommand(1);
     app.footer("Exit codes: 0 success; 1 bad input data or I/O error; 2 usage error");
-
-    std::string input, output, diameter = "d", write = "fixed";
-    double fixC = -1.0;
-
-    const char* env = std::getenv("CFDDEM2D_DIR");
-    std::string table1Default =
-        env ? std::string(env) + "/validation/seedTable1/table1.csv"
-            : std::string("validation/seedTable1/table1.csv");
-
-    CLI::App* table1 = app.add_subcommand
-    (
-        "table1", "fit the seed paper's Table 1 (LBM drag per particle)"
-    );
-    table1->add_option("-i,--input", input, "Table 1 CSV")->default_val(table1Default);
-    table1->add_option
-    (
-        "--diameter", diameter,
-        "diameter in C_D and Re: d (the paper's d_p) or dh (0.85 d)"
-    )->check(CLI::IsMember({"d", "dh"}))->capture_default_str();
-
-    CLI::App* csv = app.add_subcommand
-    (
-        "csv", "fit a CSV of resolved data (alphaF d rho mu force, u_interstitial or u_superficial)"
-    );
-    csv->add_option("-i,--input", input, "data CSV")->required();
-
-    for (CLI::App* sub : {table1, csv})
-    {
-        sub->add_option("--fix-c", fixC, "value of c in the fixed-c fit")->capture_default_str();
-        sub->add_option("-o,--output", output, "write powerLawCoeffs here ('-': stdout)");
-        sub->add_option("--write", write, "which fit -o writes")
-            ->check(CLI::IsMember({"fixed", "free"}))->capture_default_str();
-    }
+    FitOptions o;
+    CLI::App* table1 = addSubcommands(app, o);
 
     try
     {
@@ -272,57 +352,7 @@ int main(int argc, char** argv)
 
     try
     {
-        const std::vector<FitPoint> pts =
-            table1->parsed() ? table1Points(input, diameter) : csvPoints(input);
-
-        const PowerLawFit freeFit = fitPowerLaw(pts);
-        const PowerLawFit fixedFit = fitPowerLaw(pts, fixC);
-
-        std::printf("dragFit: C_D = a eps^b Re^c on %zu points of %s\n\n", pts.size(), input.c_str());
-        printFit("c free", freeFit);
-        std::printf("\n");
-        char title[64];
-        std::snprintf(title, sizeof title, "c fixed at %g", fixC);
-        printFit(title, fixedFit);
-        std::printf
-        (
-            "\nSeed paper, Eq. 23: a = %g, b = %g, c = %g, R^2 = %.3f (its R^2 definition is not stated)\n",
-            seedA, seedB, seedC, seedR2
-        );
-        if (table1->parsed())
-        {
-            // The seed's law on the same points, for a like-for-like R^2
-            double ssrLog = 0, sstLog = 0, mean = 0;
-            for (const FitPoint& q : pts) mean += std::log(q.Cd)/pts.size();
-            for (const FitPoint& q : pts)
-            {
-                const double r = std::log(q.Cd) - std::log(powerLawCd(seedA, seedB, seedC, q.alphaF, q.Re));
-                ssrLog += r*r;
-                sstLog += (std::log(q.Cd) - mean)*(std::log(q.Cd) - mean);
-            }
-            std::printf("  on these points its R^2 of ln C_D = %.4f\n", 1 - ssrLog/sstLog);
-        }
-
-        if (!output.empty())
-        {
-            const PowerLawFit& chosen = write == "free" ? freeFit : fixedFit;
-            if (chosen.c.value < -1.0)
-            {
-                throw InputError
-                (
-                    "the " + write + " fit has c = " + std::to_string(chosen.c.value)
-                  + " < -1, which the drag library rejects (K unbounded at zero slip);"
-                    " write the fixed-c fit instead (--write fixed)"
-                );
-            }
-            io::AtomicOutput out(output);
-            out.write(coeffsDictionary(chosen, input));
-            out.commit();
-            if (output != "-")
-            {
-                std::printf("\nWrote the %s fit to %s\n", write.c_str(), output.c_str());
-            }
-        }
+        runFit(o, table1->parsed());
     }
     catch (const std::exception& e)
     {

@@ -62,14 +62,12 @@ inline double powerLawCd(double a, double b, double c, double alphaF, double Re)
     return a*std::pow(alphaF, b)*std::pow(Re, c);
 }
 
-//- Fits C_D = a eps^b Re^c; fixedC set: c held at that value
-inline PowerLawFit fitPowerLaw
-(
-    const std::vector<FitPoint>& pts,
-    std::optional<double> fixedC = std::nullopt
-)
+namespace detail
 {
-    const int p = fixedC ? 2 : 3;
+
+//- invalid_argument unless there are more than p points, all valid
+inline void checkPoints(const std::vector<FitPoint>& pts, int p)
+{
     const std::size_t n = pts.size();
     if (n < static_cast<std::size_t>(p) + 1)
     {
@@ -93,9 +91,20 @@ inline PowerLawFit fitPowerLaw
             );
         }
     }
+}
 
-    Eigen::MatrixXd X(n, p);
-    Eigen::VectorXd y(n), lnCd(n);
+//- The linear model in log space: y = X beta, columns 1, ln eps (, ln Re);
+//  with fixedC, y = ln C_D - c ln Re
+inline void logDesign
+(
+    const std::vector<FitPoint>& pts, std::optional<double> fixedC,
+    Eigen::MatrixXd& X, Eigen::VectorXd& y, Eigen::VectorXd& lnCd
+)
+{
+    const std::size_t n = pts.size();
+    X.resize(n, fixedC ? 2 : 3);
+    y.resize(n);
+    lnCd.resize(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         const FitPoint& q = pts[i];
@@ -112,6 +121,43 @@ inline PowerLawFit fitPowerLaw
             y(i) = lnCd(i);
         }
     }
+}
+
+//- R^2 of the fitted C_D itself (not of its log)
+inline double r2OnCd(const PowerLawFit& fit, const std::vector<FitPoint>& pts)
+{
+    const std::size_t n = pts.size();
+    double ssr = 0, sst = 0, meanCd = 0;
+    for (const FitPoint& q : pts)
+    {
+        meanCd += q.Cd/n;
+    }
+    for (const FitPoint& q : pts)
+    {
+        const double pred =
+            powerLawCd(fit.a.value, fit.b.value, fit.c.value, q.alphaF, q.Re);
+        ssr += (q.Cd - pred)*(q.Cd - pred);
+        sst += (q.Cd - meanCd)*(q.Cd - meanCd);
+    }
+    return 1.0 - ssr/sst;
+}
+
+} // namespace detail
+
+
+//- Fits C_D = a eps^b Re^c; fixedC set: c held at that value
+inline PowerLawFit fitPowerLaw
+(
+    const std::vector<FitPoint>& pts,
+    std::optional<double> fixedC = std::nullopt
+)
+{
+    const int p = fixedC ? 2 : 3;
+    const std::size_t n = pts.size();
+    detail::checkPoints(pts, p);
+    Eigen::MatrixXd X;
+    Eigen::VectorXd y, lnCd;
+    detail::logDesign(pts, fixedC, X, y, lnCd);
 
     const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
     if (qr.rank() < p)
@@ -165,19 +211,7 @@ inline PowerLawFit fitPowerLaw
     // R^2 on ln C_D (not on the transformed y of the fixed-c fit), and on C_D
     const double meanLn = lnCd.mean();
     fit.r2Log = 1.0 - resid.squaredNorm()/(lnCd.array() - meanLn).square().sum();
-    double ssr = 0, sst = 0, meanCd = 0;
-    for (const FitPoint& q : pts)
-    {
-        meanCd += q.Cd/n;
-    }
-    for (const FitPoint& q : pts)
-    {
-        const double pred =
-            powerLawCd(fit.a.value, fit.b.value, fit.c.value, q.alphaF, q.Re);
-        ssr += (q.Cd - pred)*(q.Cd - pred);
-        sst += (q.Cd - meanCd)*(q.Cd - meanCd);
-    }
-    fit.r2Linear = 1.0 - ssr/sst;
+    fit.r2Linear = detail::r2OnCd(fit, pts);
     fit.rmsLog = std::sqrt(resid.squaredNorm()/n);
     fit.residualLog.assign(resid.data(), resid.data() + n);
     return fit;
