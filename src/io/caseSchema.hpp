@@ -134,13 +134,25 @@ struct Schema
     const Key* find(const std::string& name) const;
 };
 
-inline Key number(std::string n) { Key k; k.name = std::move(n); k.type = Type::number; return k; }
-inline Key integer(std::string n) { Key k; k.name = std::move(n); k.type = Type::integer; return k; }
-inline Key text(std::string n) { Key k; k.name = std::move(n); k.type = Type::string; return k; }
-inline Key flag(std::string n) { Key k; k.name = std::move(n); k.type = Type::boolean; return k; }
-inline Key object(std::string n, Schema s) { Key k; k.name = std::move(n); k.type = Type::object; k.of(std::move(s)); return k; }
-inline Key list(std::string n) { Key k; k.name = std::move(n); k.type = Type::list; return k; }
-inline Key pair(std::string n) { Key k; k.name = std::move(n); k.type = Type::pair; return k; }
+inline Key makeKey(std::string name, Type t)
+{
+    Key k;
+    k.name = std::move(name);
+    k.type = t;
+    return k;
+}
+inline Key number(std::string n) { return makeKey(std::move(n), Type::number); }
+inline Key integer(std::string n) { return makeKey(std::move(n), Type::integer); }
+inline Key text(std::string n) { return makeKey(std::move(n), Type::string); }
+inline Key flag(std::string n) { return makeKey(std::move(n), Type::boolean); }
+inline Key list(std::string n) { return makeKey(std::move(n), Type::list); }
+inline Key pair(std::string n) { return makeKey(std::move(n), Type::pair); }
+inline Key object(std::string n, Schema s)
+{
+    Key k = makeKey(std::move(n), Type::object);
+    k.of(std::move(s));
+    return k;
+}
 
 //- path.key, or key at the top level (empty path)
 std::string keyPath(const std::string& path, const std::string& key);

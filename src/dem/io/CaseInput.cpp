@@ -125,11 +125,6 @@ Vec2 vec2(const json& v)
     return Vec2(v[0].get<double>(), v[1].get<double>());
 }
 
-std::string join(const std::vector<std::string>& v)
-{
-    return io::listOf(v);
-}
-
 //- Columns x, y, d of a particle CSV (io::readCsvFile: a header naming
 //  them, other columns ignored); CsvError naming the file and line
 void readParticleFile
@@ -161,11 +156,6 @@ void readParticleFile
     }
 }
 
-} // namespace
-
-
-namespace
-{
 
 //- Reads the sections of a schema-checked case into c, one function per
 //  section, adding the problems found to p
@@ -368,7 +358,7 @@ void Reader::overlaps(const std::vector<Vec2>& x, const std::vector<double>& d)
         os << nBad << " initial pair"
            << (nBad > 1 ? "s overlap" : " overlaps")
            << " by more than overlapTolerance = " << c.overlapTolerance
-           << " d: " << join(bad) << (nBad > 5 ? ", ..." : "");
+           << " d: " << io::listOf(bad) << (nBad > 5 ? ", ..." : "");
         p.at("particles", os.str());
     }
 }

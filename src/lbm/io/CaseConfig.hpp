@@ -2,9 +2,11 @@
     CaseConfig.hpp -- the lbmImb2D case file (JSON, SI units) and particle
     CSV, read and validated in full before anything runs.
 
-    Every key is checked: unknown keys are rejected with the closest valid
-    name ("did you mean"), missing required keys are named, types and
-    ranges are checked, and all problems are reported at once.  Comments
+    Every key is checked (the schema of src/io/caseSchema.hpp): unknown
+    keys are rejected with the closest valid name ("did you mean"),
+    missing required keys are named, types and ranges are checked, and all
+    problems are reported at once, one line each (led by the file name
+    when read by readCase).  Comments
     (// and / * * /) are allowed in the case file.
 
     Usage (keys; R = required, default otherwise):
