@@ -32,7 +32,34 @@ void Simulation::setup()
         throw InputError("viscousDamping must be >= 0");
     }
     const std::size_t n = particles.size();
+    buildLawTable();
 
+    if (skin <= 0.0)
+    {
+        double rmin = std::numeric_limits<double>::infinity();
+        for (double r : particles.radius) rmin = std::min(rmin, r);
+        skin = n ? 0.2*rmin : 0.0;
+    }
+    nlist_.setSkin(skin);
+    checkTimeStep();
+
+    wallHistory_.assign(n*walls.size(), ContactHistory{});
+    wallForce_.assign(n*walls.size(), Vec2::Zero());
+    wallEnergy_.assign(n*walls.size(), 0.0);
+    wallOverlap_.assign(n*walls.size(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) domain.wrap(particles.x[i]);
+    nlist_.clear();
+    nlist_.build(particles, domain);
+    dispBound_ = 0.0;
+    versionAtBuild_ = particles.version;
+    nSetup_ = n;
+    ready_ = true;
+    computeForces();
+}
+
+
+void Simulation::buildLawTable()
+{
     // law table for the materials in use
     int maxMat = 0;
     for (int m : particles.material) maxMat = std::max(maxMat, m);
@@ -69,28 +96,6 @@ void Simulation::setup()
             }
         }
     }
-
-    if (skin <= 0.0)
-    {
-        double rmin = std::numeric_limits<double>::infinity();
-        for (double r : particles.radius) rmin = std::min(rmin, r);
-        skin = n ? 0.2*rmin : 0.0;
-    }
-    nlist_.setSkin(skin);
-    checkTimeStep();
-
-    wallHistory_.assign(n*walls.size(), ContactHistory{});
-    wallForce_.assign(n*walls.size(), Vec2::Zero());
-    wallEnergy_.assign(n*walls.size(), 0.0);
-    wallOverlap_.assign(n*walls.size(), 0.0);
-    for (std::size_t i = 0; i < n; ++i) domain.wrap(particles.x[i]);
-    nlist_.clear();
-    nlist_.build(particles, domain);
-    dispBound_ = 0.0;
-    versionAtBuild_ = particles.version;
-    nSetup_ = n;
-    ready_ = true;
-    computeForces();
 }
 
 

@@ -126,6 +126,9 @@ public:
     void computeForces();
 
 private:
+    //- Law index of every material pair in use (walls included); throws
+    //  InputError naming a pair without a law
+    void buildLawTable();
     void checkTimeStep();
     //- computeForces(), with kick: and the second half kick of velocity
     //  Verlet applied to each particle as soon as its force is complete
