@@ -189,26 +189,18 @@ long relax(Simulation& sim, const PackingRequest& r)
     return steps;
 }
 
-Packing compaction(const PackingRequest& r)
+//- The hot gas: elastic (e = 1; an inelastic gas clusters), frictionless,
+//  purely repulsive contacts (a pulling dashpot makes disks stick), zero
+//  net momentum and a fixed r.m.s. speed by rescaling (thermostat), so
+//  that collisions keep the density uniform while the disks grow.  Time
+//  unit t_c; returns the r.m.s. speed
+double startHotGas
+(
+    Simulation& sim, const PackingRequest& r, double dMin, double rho,
+    double tc, Uniform& u
+)
 {
-    Uniform u(r.seed);
-    const Domain& box = r.box;
-    const std::vector<double> d = diameters(r, u);
-    const double phi = solidFraction(d, box.area());
-    const double s0 = std::sqrt(std::min(1.0, 0.2/phi));
-
-    Simulation sim;
-    const double rho = 1000.0;
-    placeGas(sim, r, d, s0, rho, u);
-
-    // Lubachevsky-Stillinger-like growth in a hot gas: elastic (e = 1; an
-    // inelastic gas clusters), frictionless, purely repulsive contacts (a
-    // pulling dashpot makes disks stick), zero net momentum and a fixed
-    // r.m.s. speed by rescaling, so that collisions keep the density
-    // uniform while the disks grow; then damped to rest.  Time unit t_c.
-    const double dMin = *std::min_element(d.begin(), d.end());
     const double mMin = rho*pi*0.25*dMin*dMin;
-    const double tc = 1e-3;
     ContactLaw law = ContactLaw::linearFromCollisionTime(tc, 1.0, 0.5*mMin);
     law.noAttraction = true;
     sim.materials.set(0, law);
@@ -228,6 +220,25 @@ Packing compaction(const PackingRequest& r)
     sim.setup();
     thermostat(sim, r.count, vRms);
     sim.setup();
+    return vRms;
+}
+
+Packing compaction(const PackingRequest& r)
+{
+    Uniform u(r.seed);
+    const Domain& box = r.box;
+    const std::vector<double> d = diameters(r, u);
+    const double phi = solidFraction(d, box.area());
+    const double s0 = std::sqrt(std::min(1.0, 0.2/phi));
+
+    Simulation sim;
+    const double rho = 1000.0;
+    placeGas(sim, r, d, s0, rho, u);
+
+    // Lubachevsky-Stillinger-like growth in a hot gas, then damped to rest
+    const double dMin = *std::min_element(d.begin(), d.end());
+    const double tc = 1e-3;
+    const double vRms = startHotGas(sim, r, dMin, rho, tc, u);
 
     // growth: linear in time over nGrow steps
     // default: five crossings of the box at the gas speed (long density
@@ -265,6 +276,38 @@ Packing compaction(const PackingRequest& r)
 
 
 // * * * * * * * * * * * * * * * Deposition  * * * * * * * * * * * * * * * //
+
+//- Steps, 500 at a time, until every disk is slower than vRest after the
+//  fall time; UnreachableTarget if not at rest by 50 fall times
+void settle(Simulation& sim, double fallTime, double vRest)
+{
+    while (true)
+    {
+        for (int k = 0; k < 500; ++k) sim.step();
+        if (sim.time() < fallTime) continue;
+        double vmax = 0.0;
+        for (const Vec2& v : sim.particles.v) vmax = std::max(vmax, v.norm());
+        if (vmax < vRest) break;
+        if (sim.time() > 50.0*fallTime)
+        {
+            throw UnreachableTarget("deposition did not come to rest");
+        }
+    }
+}
+
+//- The bed region: the box from its bottom to the top of the highest disk
+Domain bedRegion(const Simulation& sim, const Domain& box)
+{
+    double top = box.lo.y();
+    for (std::size_t i = 0; i < sim.particles.size(); ++i)
+    {
+        top = std::max(top, sim.particles.x[i].y() + sim.particles.radius[i]);
+    }
+    Domain bed = box;
+    bed.periodicY = false;
+    bed.hi.y() = top;
+    return bed;
+}
 
 Packing deposition(const PackingRequest& r)
 {
@@ -316,29 +359,8 @@ Packing deposition(const PackingRequest& r)
     const double vRest = 1e-5*std::sqrt(r.gravity*dMin);
     say(r, "deposition: " + std::to_string(r.count) + " disks, t_c = "
         + std::to_string(tc) + " s");
-    while (true)
-    {
-        for (int k = 0; k < 500; ++k) sim.step();
-        if (sim.time() < fallTime) continue;
-        double vmax = 0.0;
-        for (const Vec2& v : sim.particles.v) vmax = std::max(vmax, v.norm());
-        if (vmax < vRest) break;
-        if (sim.time() > 50.0*fallTime)
-        {
-            throw UnreachableTarget("deposition did not come to rest");
-        }
-    }
-    // the bed region: bottom to the top of the highest disk
-    double top = box.lo.y();
-    for (std::size_t i = 0; i < sim.particles.size(); ++i)
-    {
-        top = std::max(top, sim.particles.x[i].y() + sim.particles.radius[i]);
-    }
-    Domain bed = box;
-    bed.periodicY = false;
-    bed.hi.y() = top;
-    Packing p = finish(sim, r, bed, "deposition");
-    return p;
+    settle(sim, fallTime, vRest);
+    return finish(sim, r, bedRegion(sim, box), "deposition");
 }
 
 } // namespace
@@ -354,9 +376,12 @@ double porosity(const std::vector<double>& d, double area, double f)
 }
 
 
-PackingRequest resolveRequest(const PackingRequest& req)
+namespace
 {
-    PackingRequest r = req;
+
+//- InputError unless the box and the ranges of the request are valid
+void checkRanges(const PackingRequest& r)
+{
     r.box.validate();
     if (!(r.hydroFactor > 0.0 && r.hydroFactor <= 1.0))
     {
@@ -372,6 +397,15 @@ PackingRequest resolveRequest(const PackingRequest& req)
         throw InputError("overlapTolerance must be > 0");
     }
     if (r.count < 0) throw InputError("count must be >= 0");
+}
+
+} // namespace
+
+
+PackingRequest resolveRequest(const PackingRequest& req)
+{
+    PackingRequest r = req;
+    checkRanges(r);
     const double A = r.box.area();
     const double f2 = r.hydroFactor*r.hydroFactor;
     // mean of d^2 for a uniform spread s: d^2 (1 + s^2/3)
