@@ -47,6 +47,7 @@ Usage
 SourceFiles
     contactLaw.C
     contactLawNew.C
+    contactLawTemplates.C
 
 \*---------------------------------------------------------------------------*/
 
