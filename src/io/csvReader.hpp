@@ -1,5 +1,5 @@
 /*---------------------------------------------------------------------------*\
-    csvReader.hpp -- dragCalc's small, strict CSV reader (header-only, C++17)
+    csvReader.hpp -- the project's small, strict CSV reader (header-only, C++17)
 
 Description
     parseCsv(text) is a pure function from the text of a file to a table

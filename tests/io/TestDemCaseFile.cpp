@@ -113,7 +113,7 @@ TEST(DemCaseFile, particleFileThroughTheCsvReader)
     std::ofstream(dir / "p.csv") << "id,x,y,d\n1,0.005,0.005,0.002\n"
                                       "2,0.010,abc,0.002\n";
     const std::string cellError = errorOf(validCase(), dir);
-    EXPECT_NE(cellError.find("p.csv:3: column 'y': 'abc' is not a finite "
+    EXPECT_NE(cellError.find("p.csv line 3: column 'y': 'abc' is not a finite "
               "number"), std::string::npos) << cellError;
     std::ofstream(dir / "p.csv") << "id,x,y,d\n1,0.005,0.005,0.002\n";
     EXPECT_EQ(errorOf(validCase(), dir), "");

@@ -6,7 +6,6 @@
 #include "packing/Packing.hpp"
 
 #include "caseSchema.hpp"
-#include "csvReader.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -125,38 +124,6 @@ Vec2 vec2(const json& v)
     return Vec2(v[0].get<double>(), v[1].get<double>());
 }
 
-//- Columns x, y, d of a particle CSV (io::readCsvFile: a header naming
-//  them, other columns ignored); CsvError naming the file and line
-void readParticleFile
-(
-    const std::string& file, std::vector<Vec2>& x, std::vector<double>& d
-)
-{
-    const io::CsvTable t = io::readCsvFile(file);
-    const auto ix = t.column("x");
-    const auto iy = t.column("y");
-    const auto id = t.column("d");
-    if (!ix || !iy || !id)
-    {
-        throw io::CsvError(t.headerLine, "'" + file
-            + "': header must name columns x, y, d");
-    }
-    for (std::size_t k = 0; k < t.rows.size(); ++k)
-    {
-        try
-        {
-            x.emplace_back(io::cellNumber(t, k, *ix), io::cellNumber(t, k, *iy));
-            d.push_back(io::cellNumber(t, k, *id));
-        }
-        catch (const io::CsvError& e)
-        {
-            throw io::CsvError(e.line(), file + ":" + std::to_string(e.line())
-                + ": " + e.what());
-        }
-    }
-}
-
-
 //- Reads the sections of a schema-checked case into c, one function per
 //  section, adding the problems found to p
 struct Reader
@@ -260,9 +227,9 @@ void Reader::particlePositions(std::vector<Vec2>& x, std::vector<double>& d)
         if (!f.empty() && f[0] != '/') f = baseDir + "/" + f;
         try
         {
-            readParticleFile(f, x, d);
+            readCsv(f, x, d);
         }
-        catch (const io::CsvError& e)
+        catch (const InputError& e)
         {
             p.at("particles.file", e.what());
         }

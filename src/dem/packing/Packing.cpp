@@ -2,6 +2,8 @@
 
 #include "Simulation.hpp"
 
+#include "csvReader.hpp"
+
 #include <algorithm>
 #include <fstream>
 #include <iomanip>
@@ -524,62 +526,37 @@ void readCsv
     const std::string& file, std::vector<Vec2>& x, std::vector<double>& d
 )
 {
-    std::ifstream is(file);
-    if (!is) throw InputError("cannot read '" + file + "'");
-    std::string line;
-    if (!std::getline(is, line)) throw InputError("'" + file + "' is empty");
-    std::vector<std::string> cols;
-    {
-        std::stringstream ss(line);
-        std::string c;
-        while (std::getline(ss, c, ','))
-        {
-            c.erase(0, c.find_first_not_of(" \t\r"));
-            c.erase(c.find_last_not_of(" \t\r") + 1);
-            cols.push_back(c);
-        }
-    }
-    int ix = -1, iy = -1, id = -1;
-    for (int k = 0; k < static_cast<int>(cols.size()); ++k)
-    {
-        if (cols[k] == "x") ix = k;
-        if (cols[k] == "y") iy = k;
-        if (cols[k] == "d") id = k;
-    }
-    if (ix < 0 || iy < 0 || id < 0)
-    {
-        throw InputError("'" + file + "': header must name columns x, y, d");
-    }
     x.clear();
     d.clear();
-    int lineNo = 1;
-    while (std::getline(is, line))
+    io::CsvTable t;
+    try
     {
-        ++lineNo;
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        std::vector<double> v;
-        std::stringstream ss(line);
-        std::string c;
-        while (std::getline(ss, c, ','))
+        t = io::readCsvFile(file);
+    }
+    catch (const io::CsvError& e)
+    {
+        throw InputError(e.what());
+    }
+    const auto ix = t.column("x");
+    const auto iy = t.column("y");
+    const auto id = t.column("d");
+    if (!ix || !iy || !id)
+    {
+        throw InputError(file + " line " + std::to_string(t.headerLine)
+            + ": header must name columns x, y, d");
+    }
+    for (std::size_t k = 0; k < t.rows.size(); ++k)
+    {
+        try
         {
-            std::size_t used = 0;
-            double val;
-            try { val = std::stod(c, &used); }
-            catch (...) { used = 0; }
-            if (used == 0)
-            {
-                throw InputError("'" + file + "' line " + std::to_string(lineNo)
-                    + ": not a number: '" + c + "'");
-            }
-            v.push_back(val);
+            x.emplace_back(io::cellNumber(t, k, *ix), io::cellNumber(t, k, *iy));
+            d.push_back(io::cellNumber(t, k, *id));
         }
-        if (static_cast<int>(v.size()) != static_cast<int>(cols.size()))
+        catch (const io::CsvError& e)
         {
-            throw InputError("'" + file + "' line " + std::to_string(lineNo)
-                + ": expected " + std::to_string(cols.size()) + " values");
+            throw InputError(file + " line " + std::to_string(e.line()) + ": "
+                + e.what());
         }
-        x.emplace_back(v[ix], v[iy]);
-        d.push_back(v[id]);
     }
 }
 

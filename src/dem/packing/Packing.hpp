@@ -129,7 +129,8 @@ double maxRelativeOverlap
 //- Write "x,y,d" CSV (metres, 17 significant digits)
 void writeCsv(const std::string& file, const Packing& p);
 
-//- Read a CSV with at least the columns x, y, d (any order, header row)
+//- Read a CSV with at least the columns x, y, d (any order, header row;
+//  io::readCsvFile); InputError naming the file and line
 void readCsv
 (
     const std::string& file, std::vector<Vec2>& x, std::vector<double>& d
