@@ -33,8 +33,7 @@ if(OpenMP_CXX_FOUND)
     target_link_libraries(lbmImb PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-# The sweep is compute-bound without wide vectors (about 2.5x faster with
-# -march=native on the AVX-512 build machines, benchLbm).  Binaries are
+# The sweep is compute-bound without wide vectors (bench/lbm).  Binaries are
 # built where they run (./Allwmake), so native is the default; configure
 # with -DLBM_MARCH= for a portable build, or -DLBM_MARCH=x86-64-v3 for
 # valgrind/callgrind (which crashes on AVX-512 code).

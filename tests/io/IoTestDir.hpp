@@ -35,6 +35,10 @@ public:
     TempDir& operator=(const TempDir&) = delete;
 
     const std::filesystem::path& path() const { return path_; }
+    std::string operator/(const std::string& name) const
+    {
+        return (path_ / name).string();
+    }
 
 private:
     std::filesystem::path path_;

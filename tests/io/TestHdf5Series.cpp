@@ -5,6 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "hdf5Series.hpp"
+#include "IoTestDir.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -19,32 +20,7 @@ namespace fs = std::filesystem;
 namespace
 {
 
-class TempDir
-{
-public:
-    TempDir()
-    {
-        std::string t = (fs::temp_directory_path() / "ioTest.XXXXXX").string();
-        if (!::mkdtemp(t.data()))
-        {
-            throw std::runtime_error("mkdtemp failed for " + t);
-        }
-        path_ = t;
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    std::string operator/(const std::string& name) const
-    {
-        return (path_ / name).string();
-    }
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
+using ioTest::TempDir;
 
 
 std::string slurp(const std::string& file)

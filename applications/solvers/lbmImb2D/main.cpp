@@ -42,7 +42,8 @@ int main(int argc, char** argv)
     }
     catch (const lbm::CaseError& e)
     {
-        std::cerr << "Error in case '" << argv[1] << "':\n" << e.what();
+        // every line of the message names the file and the key
+        std::cerr << "lbmImb2D: the case is not valid:\n" << e.what();
         return 1;
     }
     catch (const std::exception& e)
