@@ -80,76 +80,99 @@ double circleRectArea(double cx, double cy, double r,
 }
 
 
-SolidMap buildSolidMap(const Grid& g, const std::vector<Disk>& disks,
-                       bool periodicX, bool periodicY)
+namespace
 {
-    struct Hit
+
+//- One disk's share of one cell, before cells are grouped
+struct Hit
+{
+    std::size_t cell;
+    int body;
+    double eps, rx, ry;
+};
+
+
+//- Area of cell (i, j) covered by disk d, 0 if it misses
+double cellCover(const Disk& d, int i, int j)
+{
+    // Exact miss test first: the nearest point of the cell to the centre;
+    // otherwise round-off of the four corner terms would leave 1e-16
+    // slivers in the bounding-box corners
+    const double qx = std::clamp(d.x, double(i), i + 1.0) - d.x;
+    const double qy = std::clamp(d.y, double(j), j + 1.0) - d.y;
+    if (qx * qx + qy * qy >= d.r * d.r)
     {
-        std::size_t cell;
-        int body;
-        double eps, rx, ry;
-    };
-    std::vector<Hit> hits;
-    for (int b = 0; b < static_cast<int>(disks.size()); ++b)
+        return 0.0;
+    }
+    // Farthest corner inside: covered, exactly 1 (B = 1, the node moves
+    // with the solid) instead of 1 - 1e-16
+    const double fx = std::max(std::abs(i - d.x), std::abs(i + 1.0 - d.x));
+    const double fy = std::max(std::abs(j - d.y), std::abs(j + 1.0 - d.y));
+    return fx * fx + fy * fy <= d.r * d.r
+        ? 1.0
+        : circleRectArea(d.x, d.y, d.r, i, j, i + 1.0, j + 1.0);
+}
+
+
+//- Wrap index w into [0, n) if periodic; false if it is off a
+//  non-periodic edge
+bool wrapIndex(int& w, int n, bool periodic)
+{
+    if (w < 0 || w >= n)
     {
-        const Disk& d = disks[b];
-        const int i0 = static_cast<int>(std::floor(d.x - d.r));
-        const int i1 = static_cast<int>(std::floor(d.x + d.r));
-        const int j0 = static_cast<int>(std::floor(d.y - d.r));
-        const int j1 = static_cast<int>(std::floor(d.y + d.r));
-        for (int j = j0; j <= j1; ++j)
+        if (!periodic) { return false; }
+        w = Grid::wrap(w, n);
+    }
+    return true;
+}
+
+
+//- Append the cells that disk b covers
+void addDiskHits
+(
+    const Grid& g, const Disk& d, int b, bool periodicX, bool periodicY,
+    std::vector<Hit>& hits
+)
+{
+    const int i0 = static_cast<int>(std::floor(d.x - d.r));
+    const int i1 = static_cast<int>(std::floor(d.x + d.r));
+    const int j0 = static_cast<int>(std::floor(d.y - d.r));
+    const int j1 = static_cast<int>(std::floor(d.y + d.r));
+    for (int j = j0; j <= j1; ++j)
+    {
+        for (int i = i0; i <= i1; ++i)
         {
-            for (int i = i0; i <= i1; ++i)
+            const double a = cellCover(d, i, j);
+            int wi = i;
+            int wj = j;
+            if
+            (
+                a <= 0.0
+             || !wrapIndex(wi, g.nx, periodicX)
+             || !wrapIndex(wj, g.ny, periodicY)
+            )
             {
-                // Exact miss test first: the nearest point of the cell to
-                // the centre; otherwise round-off of the four corner terms
-                // would leave 1e-16 slivers in the bounding-box corners
-                const double qx = std::clamp(d.x, double(i), i + 1.0) - d.x;
-                const double qy = std::clamp(d.y, double(j), j + 1.0) - d.y;
-                if (qx * qx + qy * qy >= d.r * d.r)
-                {
-                    continue;
-                }
-                // Farthest corner inside: covered, exactly 1 (B = 1, the
-                // node moves with the solid) instead of 1 - 1e-16
-                const double fx = std::max(std::abs(i - d.x),
-                                           std::abs(i + 1.0 - d.x));
-                const double fy = std::max(std::abs(j - d.y),
-                                           std::abs(j + 1.0 - d.y));
-                const double a = fx * fx + fy * fy <= d.r * d.r
-                    ? 1.0
-                    : circleRectArea(d.x, d.y, d.r, i, j, i + 1.0, j + 1.0);
-                if (a <= 0.0)
-                {
-                    continue;
-                }
-                int wi = i;
-                int wj = j;
-                if (wi < 0 || wi >= g.nx)
-                {
-                    if (!periodicX) { continue; }
-                    wi = Grid::wrap(wi, g.nx);
-                }
-                if (wj < 0 || wj >= g.ny)
-                {
-                    if (!periodicY) { continue; }
-                    wj = Grid::wrap(wj, g.ny);
-                }
-                // (i, j) is unwrapped, so the offset is the minimum image
-                hits.push_back
-                (
-                    {g.index(wi, wj), b, a, i + 0.5 - d.x, j + 0.5 - d.y}
-                );
+                continue;
             }
+            // (i, j) is unwrapped, so the offset is the minimum image
+            hits.push_back
+            (
+                {g.index(wi, wj), b, a, i + 0.5 - d.x, j + 0.5 - d.y}
+            );
         }
     }
+}
+
+
+//- Sort the hits by cell and body and group them into the sparse map
+SolidMap mapFromHits(const Grid& g, std::vector<Hit>& hits)
+{
     std::sort
     (
         hits.begin(), hits.end(),
         [](const Hit& p, const Hit& q)
         { return std::tie(p.cell, p.body) < std::tie(q.cell, q.body); }
     );
-
     SolidMap m;
     m.cellToSolid.assign(g.size(), -1);
     for (std::size_t k = 0; k < hits.size();)
@@ -170,6 +193,20 @@ SolidMap buildSolidMap(const Grid& g, const std::vector<Disk>& disks,
         m.cells.push_back(c);
     }
     return m;
+}
+
+} // namespace
+
+
+SolidMap buildSolidMap(const Grid& g, const std::vector<Disk>& disks,
+                       bool periodicX, bool periodicY)
+{
+    std::vector<Hit> hits;
+    for (int b = 0; b < static_cast<int>(disks.size()); ++b)
+    {
+        addDiskHits(g, disks[b], b, periodicX, periodicY, hits);
+    }
+    return mapFromHits(g, hits);
 }
 
 } // namespace lbm
