@@ -105,77 +105,116 @@ std::vector<ParticleInput> readParticleCsv(const std::string& path)
     return out;
 }
 
-void checkParticles(const CaseConfig& c, std::vector<std::string>& errors,
-                    std::vector<std::string>& warnings)
+namespace
+{
+
+//- Errors of particle p (number p + 1) alone: outside the domain, or
+//  not narrower than the period
+void checkPlacement
+(
+    const CaseConfig& c, std::size_t p, double rh,
+    std::vector<std::string>& errors
+)
 {
     const bool perX = c.boundaryX == "periodic";
     const bool perY = c.boundaryY == "periodic";
     const double h = c.spacing;
-    std::size_t overlaps = 0;
-    std::string firstOverlaps;
-    double dMin = inf;
-    for (std::size_t p = 0; p < c.particles.size(); ++p)
+    const ParticleInput& q = c.particles[p];
+    std::ostringstream id;
+    id << "particle " << p + 1 << " at (" << q.x << ", " << q.y << ")";
+    // Open x edges: keep two node columns of pure fluid for Zou-He
+    const double mx = perX
+        ? 0.0
+        : rh + (c.boundaryX == "pressure" ? 2 * h : 0);
+    const double my = perY ? 0.0 : rh;
+    if
+    (
+        q.x < mx || q.x > c.lengthX - mx || q.y < my
+     || q.y > c.lengthY - my
+     || (perX && (q.x < 0 || q.x >= c.lengthX))
+     || (perY && (q.y < 0 || q.y >= c.lengthY))
+    )
     {
-        const ParticleInput& q = c.particles[p];
-        const double rh = 0.5 * c.hydrodynamicFactor * q.d;
-        dMin = std::min(dMin, 2.0 * rh);
-        std::ostringstream id;
-        id << "particle " << p + 1 << " at (" << q.x << ", " << q.y << ")";
-        // Open x edges: keep two node columns of pure fluid for Zou-He
-        const double mx = perX
-            ? 0.0
-            : rh + (c.boundaryX == "pressure" ? 2 * h : 0);
-        const double my = perY ? 0.0 : rh;
-        if
+        errors.push_back
         (
-            q.x < mx || q.x > c.lengthX - mx || q.y < my
-         || q.y > c.lengthY - my
-         || (perX && (q.x < 0 || q.x >= c.lengthX))
-         || (perY && (q.y < 0 || q.y >= c.lengthY))
-        )
+            id.str() + " is outside the domain"
+          + std::string(perX ? "" : " (or its hydrodynamic disk reaches"
+            " within 2 cells of the inlet/outlet)")
+        );
+    }
+    // A disk must not overlap its own periodic image
+    const double period = std::min(perX ? c.lengthX : inf,
+                                   perY ? c.lengthY : inf);
+    if (2.0 * rh >= period)
+    {
+        errors.push_back
+        (
+            id.str() + " is not narrower than the period ("
+          + std::to_string(2.0 * rh) + " >= "
+          + std::to_string(period) + " m)"
+        );
+    }
+}
+
+
+//- Overlapping pairs of hydrodynamic disks: their count and the first five
+struct Overlaps
+{
+    std::size_t count = 0;
+    std::string first;
+};
+
+
+//- Add the overlaps of particle p (hydrodynamic radius rh) with the
+//  particles after it, at the minimum image across periodic sides
+void addOverlaps
+(
+    const CaseConfig& c, std::size_t p, double rh, Overlaps& overlaps
+)
+{
+    const bool perX = c.boundaryX == "periodic";
+    const bool perY = c.boundaryY == "periodic";
+    const ParticleInput& q = c.particles[p];
+    for (std::size_t o = p + 1; o < c.particles.size(); ++o)
+    {
+        const ParticleInput& r = c.particles[o];
+        double dx = q.x - r.x;
+        double dy = q.y - r.y;
+        if (perX) { dx -= c.lengthX * std::round(dx / c.lengthX); }
+        if (perY) { dy -= c.lengthY * std::round(dy / c.lengthY); }
+        const double s = rh + 0.5 * c.hydrodynamicFactor * r.d;
+        if (dx * dx + dy * dy < s * s * (1.0 - 1e-12))
         {
-            errors.push_back
-            (
-                id.str() + " is outside the domain"
-              + std::string(perX ? "" : " (or its hydrodynamic disk reaches"
-                " within 2 cells of the inlet/outlet)")
-            );
-        }
-        // A disk must not overlap its own periodic image
-        const double period = std::min(perX ? c.lengthX : inf,
-                                       perY ? c.lengthY : inf);
-        if (2.0 * rh >= period)
-        {
-            errors.push_back
-            (
-                id.str() + " is not narrower than the period ("
-              + std::to_string(2.0 * rh) + " >= "
-              + std::to_string(period) + " m)"
-            );
-        }
-        for (std::size_t o = p + 1; o < c.particles.size(); ++o)
-        {
-            const ParticleInput& r = c.particles[o];
-            double dx = q.x - r.x;
-            double dy = q.y - r.y;
-            if (perX) { dx -= c.lengthX * std::round(dx / c.lengthX); }
-            if (perY) { dy -= c.lengthY * std::round(dy / c.lengthY); }
-            const double s = rh + 0.5 * c.hydrodynamicFactor * r.d;
-            if (dx * dx + dy * dy < s * s * (1.0 - 1e-12))
+            if (++overlaps.count <= 5)
             {
-                if (++overlaps <= 5)
-                {
-                    firstOverlaps += " " + std::to_string(p + 1) + "-"
-                        + std::to_string(o + 1);
-                }
+                overlaps.first += " " + std::to_string(p + 1) + "-"
+                    + std::to_string(o + 1);
             }
         }
     }
-    if (overlaps > 0)
+}
+
+} // namespace
+
+
+void checkParticles(const CaseConfig& c, std::vector<std::string>& errors,
+                    std::vector<std::string>& warnings)
+{
+    const double h = c.spacing;
+    Overlaps overlaps;
+    double dMin = inf;
+    for (std::size_t p = 0; p < c.particles.size(); ++p)
     {
-        const std::string m = std::to_string(overlaps)
+        const double rh = 0.5 * c.hydrodynamicFactor * c.particles[p].d;
+        dMin = std::min(dMin, 2.0 * rh);
+        checkPlacement(c, p, rh, errors);
+        addOverlaps(c, p, rh, overlaps);
+    }
+    if (overlaps.count > 0)
+    {
+        const std::string m = std::to_string(overlaps.count)
             + " pairs of overlapping hydrodynamic disks (first:"
-            + firstOverlaps + ")";
+            + overlaps.first + ")";
         if (c.allowOverlap)
         {
             warnings.push_back(m + "; shared cells follow SolidFraction.hpp");
