@@ -124,6 +124,8 @@ void Hdf5Writer::write(const Simulation& sim)
         mat[i] = p.material[i];
     }
     const long id = nSteps();
+    // callers catch dem::InputError, as for creating the series
+    try
     {
         io::Hdf5Group g = series_.addStep(id, sim.time());
         g.dataset("x", {n, 2}, x.data(), "m");
@@ -133,8 +135,19 @@ void Hdf5Writer::write(const Simulation& sim)
         g.dataset("omega", {n}, w.data(), "rad/s");
         g.dataset("material", {n}, mat.data(), "1");
     }
+    catch (const std::runtime_error& e)
+    {
+        throw InputError(e.what());
+    }
     series_.addFrame(frame(series_.stepName(id), sim.time(), n));
-    series_.writeIndex();
+    try
+    {
+        series_.writeIndex();
+    }
+    catch (const std::runtime_error& e)
+    {
+        throw InputError(e.what());
+    }
 }
 
 
