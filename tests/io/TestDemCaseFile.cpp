@@ -118,3 +118,24 @@ TEST(DemCaseFile, particleFileThroughTheCsvReader)
     std::ofstream(dir / "p.csv") << "id,x,y,d\n1,0.005,0.005,0.002\n";
     EXPECT_EQ(errorOf(validCase(), dir), "");
 }
+
+
+// A number beyond double (1e999) is an InputError, not the JSON library's
+// bare exception.
+TEST(DemCaseFile, numberOverflowIsAnInputError)
+{
+    std::string text = validCase().dump();
+    text.replace(text.find("2e-06"), 5, "1e999");
+    try
+    {
+        dem::CaseInput::fromJson(text, ".");
+        FAIL() << "1e999 accepted";
+    }
+    catch (const dem::InputError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("invalid JSON"), std::string::npos)
+            << e.what();
+        EXPECT_NE(std::string(e.what()).find("1e999"), std::string::npos)
+            << e.what();
+    }
+}

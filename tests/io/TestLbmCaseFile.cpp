@@ -91,3 +91,19 @@ TEST(LbmCaseFile, particleFileRefusedWhenDirectoryOrEmpty)
     std::ofstream(dir / "p.csv") << "x,y,d\n0.001,0.001,5e-4\n";
     EXPECT_EQ(readError(f), "");
 }
+
+
+// A number beyond double (1e999) is refused as a case error naming the
+// file, not as the JSON library's bare exception.
+TEST(LbmCaseFile, numberOverflowNamesTheFile)
+{
+    const ioTest::TempDir tmp;
+    const fs::path file = tmp.path() / "case.json";
+    std::string text = caseText;
+    text.replace(text.find("100}"), 3, "1e999");
+    std::ofstream(file) << text;
+    const std::string e = readError(file);
+    EXPECT_NE(e.find(file.string() + ": case file is not valid JSON"),
+              std::string::npos) << e;
+    EXPECT_NE(e.find("1e999"), std::string::npos) << e;
+}

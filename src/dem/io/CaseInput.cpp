@@ -522,7 +522,7 @@ CaseInput CaseInput::fromJson
     {
         root = json::parse(text);
     }
-    catch (const json::parse_error& e)
+    catch (const json::exception& e)  // parse_error, or out_of_range for 1e999
     {
         p.at("", std::string("invalid JSON: ") + e.what());
         throw fail();

@@ -315,7 +315,7 @@ CaseConfig parseCase(const std::string& jsonText,
     {
         j = json::parse(jsonText, nullptr, true, true);
     }
-    catch (const json::parse_error& e)
+    catch (const json::exception& e)  // parse_error, or out_of_range for 1e999
     {
         errors.add(std::string("case file is not valid JSON: ") + e.what());
         throw CaseError(errors.message());
