@@ -200,3 +200,18 @@ TEST(DragFitCli, usageErrors_exit2)
     EXPECT_NE(out.find("dragFit: error:"), std::string::npos) << out;
     EXPECT_EQ(runDragFit("", out), 2);
 }
+
+// --fix-c nan (or inf) is a usage error, not a dictionary of NaNs
+TEST(DragFitCli, fixCMustBeFinite_exit2)
+{
+    const std::string file = tmpPath("nanCoeffs");
+    std::remove(file.c_str());
+    std::string out;
+    for (const char* v : {"nan", "inf", "-1x"})
+    {
+        EXPECT_EQ(runDragFit(std::string("table1 --fix-c ") + v + " -o '" + file
+                             + "'", out), 2) << v;
+        EXPECT_NE(out.find("not a finite number"), std::string::npos) << out;
+    }
+    EXPECT_FALSE(std::ifstream(file).good());
+}

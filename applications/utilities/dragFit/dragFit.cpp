@@ -242,9 +242,20 @@ CLI::App* addSubcommands(CLI::App& app, FitOptions& o)
     );
     csv->add_option("-i,--input", o.input, "data CSV")->required();
 
+    // nan and inf would give a dictionary of NaNs
+    const CLI::Validator finiteNumber
+    (
+        [](std::string& s)
+        {
+            return io::parseNumber(s) ? std::string()
+                : "'" + s + "' is not a finite number";
+        },
+        "FINITE"
+    );
     for (CLI::App* sub : {table1, csv})
     {
-        sub->add_option("--fix-c", o.fixC, "value of c in the fixed-c fit")->capture_default_str();
+        sub->add_option("--fix-c", o.fixC, "value of c in the fixed-c fit")
+            ->check(finiteNumber)->capture_default_str();
         sub->add_option("-o,--output", o.output, "write powerLawCoeffs here ('-': stdout)");
         sub->add_option("--write", o.write, "which fit -o writes")
             ->check(CLI::IsMember({"fixed", "free"}))->capture_default_str();
