@@ -329,6 +329,38 @@ TEST(DemPack, exitCodesAndMessages)
 
 
 #ifdef DEMPACK_EXE
+// Command-line errors exit 1 (the documented "invalid input"), not CLI11's
+// own codes (105, 109), and a range error states the bound as written
+TEST(DemPack, commandLineErrorsExit1)
+{
+    const TempDir tmp;
+    const std::string out = tmp/"pack.csv";
+    auto run = [&](const std::string& args)
+    {
+        const std::string cmd = std::string(DEMPACK_EXE) + " " + args + " > "
+            + (tmp/"log.txt") + " 2>&1";
+        const int st = std::system(cmd.c_str());
+        std::ifstream is(tmp/"log.txt");
+        std::stringstream ss;
+        ss << is.rdbuf();
+        return std::make_pair(WEXITSTATUS(st), ss.str());
+    };
+    const auto negative = run("-n -5 -d 2e-3 -o " + out);
+    EXPECT_EQ(negative.first, 1) << negative.second;
+    EXPECT_NE(negative.second.find("--count: '-5' must be a finite number > 0"),
+              std::string::npos) << negative.second;
+    EXPECT_LT(negative.second.size(), 200u) << negative.second;
+    const auto text = run("-n 5 -d abc -o " + out);
+    EXPECT_EQ(text.first, 1) << text.second;
+    EXPECT_NE(text.second.find("--diameter"), std::string::npos) << text.second;
+    EXPECT_EQ(run("--no-such-option").first, 1);
+    EXPECT_EQ(run("--help").first, 0);
+    EXPECT_FALSE(std::ifstream(out).good());
+}
+#endif
+
+
+#ifdef DEMPACK_EXE
 // --seed-table1 leaves a 0.3 mm gap at both x ends, so that the LBM's
 // pressure inlet/outlet (which wants >= 2 cells of 0.1 mm of fluid before a
 // hydrodynamic disk) accepts the packings, and still reports the seed's

@@ -23,6 +23,8 @@ Usage
 
 #include "packing/Packing.hpp"
 
+#include "csvReader.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -31,6 +33,7 @@ Usage
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 namespace
 {
@@ -94,24 +97,45 @@ struct Options
     double endGap = -1.0;   // < 0: default (0, or 3e-4 m for --seed-table1)
 };
 
+//- A number check whose message shows the bound as written (CLI11's
+//  PositiveNumber prints the largest double in full)
+CLI::Validator numberAbove(double lo, bool orEqual)
+{
+    return CLI::Validator
+    (
+        [lo, orEqual](std::string& s)
+        {
+            const auto v = io::parseNumber(s);
+            if (v && (orEqual ? *v >= lo : *v > lo)) return std::string();
+            std::ostringstream os;
+            os << "'" << s << "' must be a finite number "
+               << (orEqual ? ">= " : "> ") << lo;
+            return os.str();
+        },
+        orEqual ? "NONNEGATIVE" : "POSITIVE"
+    );
+}
+
 void addOptions(CLI::App& app, Options& o)
 {
     dem::PackingRequest& r = o.r;
+    const CLI::Validator positive = numberAbove(0.0, false);
+    const CLI::Validator nonNegative = numberAbove(0.0, true);
     app.add_option("--method", o.method, "compaction | deposition")
         ->check(CLI::IsMember({"compaction", "deposition"}))
         ->capture_default_str();
     app.add_option("--length", o.length, "box length in x [m]")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(positive)->capture_default_str();
     app.add_option("--height", o.height, "box height in y [m]")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(positive)->capture_default_str();
     app.add_option("--periodic", o.periodic,
         "periodic directions: none | x | y | xy (others have walls)")
         ->check(CLI::IsMember({"none", "x", "y", "xy"}))
         ->capture_default_str();
     app.add_option("-n,--count", r.count, "number of disks")
-        ->check(CLI::PositiveNumber);
+        ->check(positive);
     app.add_option("-d,--diameter", r.diameter, "disk diameter [m]")
-        ->check(CLI::PositiveNumber);
+        ->check(positive);
     app.add_option("-p,--porosity", r.targetPorosity,
         "target porosity (on d_h = f d)")->check(CLI::Range(0.0, 0.999999));
     app.add_option("-f,--hydro-factor", r.hydroFactor,
@@ -123,9 +147,9 @@ void addOptions(CLI::App& app, Options& o)
     app.add_option("-s,--seed", r.seed, "random seed")->capture_default_str();
     app.add_option("--overlap-tolerance", r.overlapTolerance,
         "largest overlap accepted, relative to d")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(positive)->capture_default_str();
     app.add_option("--friction", r.friction, "deposition: friction")
-        ->check(CLI::NonNegativeNumber)->capture_default_str();
+        ->check(nonNegative)->capture_default_str();
     app.add_option("-o,--output", o.output, "output CSV file");
     app.add_option("--seed-table1", o.table1Dir,
         "write the seed paper's seven Table 1 packings into this folder");
@@ -134,7 +158,7 @@ void addOptions(CLI::App& app, Options& o)
         " (default 0; 3e-4 = 3 LBM cells of 0.1 mm for --seed-table1, so"
         " that lbmImb2D's pressure inlet/outlet accept the packing);"
         " porosity is still reported over the whole box")
-        ->check(CLI::NonNegativeNumber);
+        ->check(nonNegative);
     app.add_flag("-v,--verbose", o.verbose, "progress messages");
 }
 
@@ -223,7 +247,21 @@ int main(int argc, char** argv)
     };
     Options o;
     addOptions(app, o);
-    CLI11_PARSE(app, argc, argv);
+    try
+    {
+        app.parse(argc, argv);
+    }
+    catch (const CLI::ParseError& e)
+    {
+        if (e.get_exit_code() == 0)
+        {
+            return app.exit(e);     // --help
+        }
+        // documented exit status 1 (invalid input), not CLI11's own codes
+        std::cerr << "demPack: " << e.what() << "\nRun with --help for the "
+                     "options.\n";
+        return 1;
+    }
 
     if (o.verbose)
     {
