@@ -353,6 +353,10 @@ TEST(DemPack, commandLineErrorsExit1)
     const auto text = run("-n 5 -d abc -o " + out);
     EXPECT_EQ(text.first, 1) << text.second;
     EXPECT_NE(text.second.find("--diameter"), std::string::npos) << text.second;
+    const auto gap = run("-n 10 -d 2e-3 --end-gap 0.05 -o " + out);
+    EXPECT_EQ(gap.first, 1) << gap.second;
+    EXPECT_NE(gap.second.find("--end-gap 0.05 m leaves no room"),
+              std::string::npos) << gap.second;
     EXPECT_EQ(run("--no-such-option").first, 1);
     EXPECT_EQ(run("--help").first, 0);
     EXPECT_FALSE(std::ifstream(out).good());

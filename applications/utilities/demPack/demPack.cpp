@@ -70,6 +70,13 @@ dem::Packing packWithEndGap
 )
 {
     const bool gap = endGap > 0.0 && !r.box.periodicX;
+    if (gap && 2.0*endGap >= length)
+    {
+        std::ostringstream os;
+        os << "--end-gap " << endGap << " m leaves no room: it must be below"
+           << " half the box length (--length " << length << " m)";
+        throw dem::InputError(os.str());
+    }
     if (gap)
     {
         r.box.lo = dem::Vec2(endGap, r.box.lo.y());
