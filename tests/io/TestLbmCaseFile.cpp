@@ -9,6 +9,7 @@
 #include "IoTestDir.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -106,4 +107,35 @@ TEST(LbmCaseFile, numberOverflowNamesTheFile)
     EXPECT_NE(e.find(file.string() + ": case file is not valid JSON"),
               std::string::npos) << e;
     EXPECT_NE(e.find("1e999"), std::string::npos) << e;
+}
+
+
+// A lattice beyond int or beyond the machine's memory is refused before
+// anything is allocated, with the cells and the memory it needs
+TEST(LbmCaseFile, latticeTooLargeRefusedBeforeAllocating)
+{
+    const ioTest::TempDir tmp;
+    const fs::path file = tmp.path() / "case.json";
+    std::string text = caseText;
+    const std::string dom = R"("lengthX": 0.004, "lengthY": 0.002)";
+    // 1e6 x 1e6 cells: more than int
+    text.replace(text.find(dom), dom.size(), R"("lengthX": 100, "lengthY": 100)");
+    std::ofstream(file) << text;
+    std::string e = readError(file);
+    EXPECT_NE(e.find("1e+06 x 1e+06 cells; each of nx, ny and nx*ny must not"
+                     " exceed 2147483647"), std::string::npos) << e;
+    // 4e4 x 4e4 = 1.6e9 cells fit int but not memory (>= 190 GiB)
+    const double have = double(::sysconf(_SC_PHYS_PAGES))
+        *double(::sysconf(_SC_PAGE_SIZE));
+    if (have > 1.6e9*120.0)
+    {
+        GTEST_SKIP() << "this machine has the memory for 1.6e9 cells";
+    }
+    text = caseText;
+    text.replace(text.find(dom), dom.size(), R"("lengthX": 4, "lengthY": 4)");
+    std::ofstream(file) << text;
+    e = readError(file);
+    EXPECT_NE(e.find("40000 x 40000 cells need at least"), std::string::npos) << e;
+    EXPECT_NE(e.find("GiB (lattice.kernel AA), more than this machine's"),
+              std::string::npos) << e;
 }

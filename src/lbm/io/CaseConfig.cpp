@@ -8,8 +8,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 namespace lbm
@@ -134,6 +137,44 @@ void checkCellCounts(const CaseConfig& c, io::Problems& errors)
             errors.add(os.str());
         }
     }
+}
+
+//- A lower bound of the memory a lattice takes: 9 PDFs a cell in each of
+//  its lattices (AA: one, pull: two) and the 6 cell fields of the output
+double latticeBytes(double cells, const std::string& kernel)
+{
+    const double lattices = kernel == "pull" ? 2.0 : 1.0;
+    return cells*(9.0*8.0*lattices + 6.0*8.0);
+}
+
+//- Refuses a lattice whose cell counts overflow int or whose memory
+//  exceeds the machine's (before anything is allocated); true if refused
+bool refuseLatticeSize(const CaseConfig& c, io::Problems& errors)
+{
+    const double nx = std::round(c.lengthX/c.spacing);
+    const double ny = std::round(c.lengthY/c.spacing);
+    const double maxCells = std::numeric_limits<int>::max();
+    std::ostringstream os;
+    if (nx > maxCells || ny > maxCells || nx*ny > maxCells)
+    {
+        os << "domain: " << nx << " x " << ny << " cells; each of nx, ny and"
+           << " nx*ny must not exceed " << std::numeric_limits<int>::max();
+        errors.add(os.str());
+        return true;
+    }
+    const double need = latticeBytes(nx*ny, c.kernel);
+    const double have = double(::sysconf(_SC_PHYS_PAGES))
+        *double(::sysconf(_SC_PAGE_SIZE));
+    if (have > 0 && need > have)
+    {
+        const double GiB = 1024.0*1024.0*1024.0;
+        os << "domain: " << nx << " x " << ny << " cells need at least "
+           << need/GiB << " GiB (lattice.kernel " << c.kernel << "), more"
+           << " than this machine's " << have/GiB << " GiB";
+        errors.add(os.str());
+        return true;
+    }
+    return false;
 }
 
 void readFluid(const json& f, CaseConfig& c)
@@ -339,6 +380,10 @@ CaseConfig parseCase(const std::string& jsonText,
     readRun(j.at("run"), c, errors);
     readOutput(section(j, "output"), c);
     checkCellCounts(c, errors);
+    if (refuseLatticeSize(c, errors))
+    {
+        throw CaseError(errors.message());  // before any packing is made
+    }
     if (j.contains("particles"))
     {
         readParticles(j.at("particles"), c, errors);
