@@ -83,6 +83,14 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
     if (restarted)
     {
         sim.readCheckpoint(c.restartFrom, &runnerState);
+        if (sim.stepCount() >= c.maxSteps)
+        {
+            // refused before any output is opened: the finished run's stays
+            throw CaseError("run.restartFrom: " + c.restartFrom + " is at step "
+                + std::to_string(sim.stepCount()) + ", which run.maxSteps = "
+                + std::to_string(c.maxSteps) + " has reached: nothing to"
+                " continue (raise run.maxSteps to run on)");
+        }
         log << "Restarted from " << c.restartFrom << " at step "
             << sim.stepCount() << "\n";
     }

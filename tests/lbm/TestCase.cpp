@@ -446,6 +446,38 @@ TEST(CaseRunner, restartFromCheckpointReproducesUninterruptedRun)
     EXPECT_EQ(full.at("inletVelocity_m_s"), resumed.at("inletVelocity_m_s"));
 }
 
+// A restart from a finished run's last checkpoint, with maxSteps already
+// reached, is refused and leaves that run's summary as it was (it was
+// overwritten with a summary of zero steps and zero force)
+TEST(CaseRunner, restartOfAFinishedRunIsRefused)
+{
+    const lbmTest::TempDir tmp("restartDone");
+    const fs::path d = tmp.path();
+    runTwoDisks(d, 150, "done", "", false);
+    auto slurp = [](const fs::path& f)
+    {
+        std::ifstream is(f);
+        std::stringstream ss;
+        ss << is.rdbuf();
+        return ss.str();
+    };
+    const std::string summary = slurp(d / "done" / "summary.json");
+    const std::string series = slurp(d / "done" / "timeSeries.csv");
+    try
+    {
+        runTwoDisks(d, 150, "done", "done/checkpoint.bin", false);
+        FAIL() << "restart at maxSteps accepted";
+    }
+    catch (const CaseError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("is at step 150, which "
+                  "run.maxSteps = 150 has reached"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(slurp(d / "done" / "summary.json"), summary);
+    EXPECT_EQ(slurp(d / "done" / "timeSeries.csv"), series);
+}
+
 namespace
 {
 
