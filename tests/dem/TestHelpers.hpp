@@ -4,6 +4,8 @@
 
 #include "Simulation.hpp"
 
+#include "../common/TempDir.hpp"
+
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -63,39 +65,6 @@ double contactDuration(dem::Simulation& sim, Overlap overlap, int maxSteps)
     return tEnd >= 0.0 ? tEnd - tStart : -1.0;
 }
 
-//- A fresh directory under the system temp dir (mkdtemp: unique even when
-//  several test processes run at once), removed with its contents at the
-//  end of the scope
-class TempDir
-{
-public:
-    TempDir()
-    {
-        std::string t =
-            (std::filesystem::temp_directory_path()/"demTest.XXXXXX").string();
-        if (!::mkdtemp(t.data()))
-        {
-            throw std::runtime_error("mkdtemp failed for " + t);
-        }
-        path_ = t;
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    const std::filesystem::path& path() const { return path_; }
-    //- Path of a file in the directory
-    std::string operator/(const std::string& name) const
-    {
-        return (path_/name).string();
-    }
-
-private:
-    std::filesystem::path path_;
-};
+using TempDir = testSupport::TempDir;
 
 } // namespace demtest

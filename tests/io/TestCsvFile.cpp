@@ -6,7 +6,7 @@
 \*---------------------------------------------------------------------------*/
 #include "csvReader.hpp"
 
-#include "IoTestDir.hpp"
+#include "../common/TempDir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@
 #include <fstream>
 
 namespace fs = std::filesystem;
-using ioTest::TempDir;
+using testSupport::TempDir;
 
 namespace
 {

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "IoTestDir.hpp"
+#include "../common/TempDir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -53,7 +53,7 @@ std::string errorOf(const json& j, const fs::path& dir)
 
 TEST(DemCaseFile, everyKeyProblemAtOnceLedByTheFile)
 {
-    const ioTest::TempDir tmp;
+    const testSupport::TempDir tmp;
     const fs::path& dir = tmp.path();
     json j = validCase();
     j["timestep"] = 1e-6;
@@ -85,7 +85,7 @@ TEST(DemCaseFile, everyKeyProblemAtOnceLedByTheFile)
 
 TEST(DemCaseFile, valueProblemsAtOnce)
 {
-    const ioTest::TempDir tmp;
+    const testSupport::TempDir tmp;
     const fs::path& dir = tmp.path();
     std::ofstream(dir / "p.csv") << "x,y,d\n0.005,0.005,0.002\n";
     json j = validCase();
@@ -103,7 +103,7 @@ TEST(DemCaseFile, valueProblemsAtOnce)
 
 TEST(DemCaseFile, particleFileThroughTheCsvReader)
 {
-    const ioTest::TempDir tmp;
+    const testSupport::TempDir tmp;
     const fs::path& dir = tmp.path();
     fs::create_directory(dir / "p.csv");
     const std::string dirError = errorOf(validCase(), dir);

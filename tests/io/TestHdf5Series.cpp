@@ -5,7 +5,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "hdf5Series.hpp"
-#include "IoTestDir.hpp"
+#include "../common/TempDir.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 namespace
 {
 
-using ioTest::TempDir;
+using testSupport::TempDir;
 
 
 std::string slurp(const std::string& file)

@@ -6,7 +6,7 @@
 \*---------------------------------------------------------------------------*/
 #include "io/CaseConfig.hpp"
 
-#include "IoTestDir.hpp"
+#include "../common/TempDir.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -47,7 +47,7 @@ std::string readError(const fs::path& file)
 
 TEST(LbmCaseFile, everyProblemOnItsLineLedByTheFile)
 {
-    const ioTest::TempDir tmp;
+    const testSupport::TempDir tmp;
     const fs::path& dir = tmp.path();
     const fs::path f = dir / "case.json";
     std::ofstream(f) << R"({
@@ -74,7 +74,7 @@ TEST(LbmCaseFile, everyProblemOnItsLineLedByTheFile)
 
 TEST(LbmCaseFile, particleFileRefusedWhenDirectoryOrEmpty)
 {
-    const ioTest::TempDir tmp;
+    const testSupport::TempDir tmp;
     const fs::path& dir = tmp.path();
     const fs::path f = dir / "case.json";
     std::ofstream(f) << caseText;
@@ -98,7 +98,7 @@ TEST(LbmCaseFile, particleFileRefusedWhenDirectoryOrEmpty)
 // file, not as the JSON library's bare exception.
 TEST(LbmCaseFile, numberOverflowNamesTheFile)
 {
-    const ioTest::TempDir tmp;
+    const testSupport::TempDir tmp;
     const fs::path file = tmp.path() / "case.json";
     std::string text = caseText;
     text.replace(text.find("100}"), 3, "1e999");
@@ -114,7 +114,7 @@ TEST(LbmCaseFile, numberOverflowNamesTheFile)
 // anything is allocated, with the cells and the memory it needs
 TEST(LbmCaseFile, latticeTooLargeRefusedBeforeAllocating)
 {
-    const ioTest::TempDir tmp;
+    const testSupport::TempDir tmp;
     const fs::path file = tmp.path() / "case.json";
     std::string text = caseText;
     const std::string dom = R"("lengthX": 0.004, "lengthY": 0.002)";

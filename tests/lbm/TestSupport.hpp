@@ -9,6 +9,8 @@
 #include "Simulation.hpp"
 #include "collision/equilibrium.hpp"
 
+#include "../common/TempDir.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -19,40 +21,7 @@
 namespace lbmTest
 {
 
-//- mkdtemp directory <tmp>/lbmTest_<tag>_XXXXXX, removed with its content
-//  by the destructor
-class TempDir
-{
-    std::filesystem::path path_;
-
-public:
-    explicit TempDir(const std::string& tag)
-    {
-        std::string t = (std::filesystem::temp_directory_path()
-            / ("lbmTest_" + tag + "_XXXXXX")).string();
-        if (!mkdtemp(t.data()))
-        {
-            throw std::runtime_error("mkdtemp failed for " + t);
-        }
-        path_ = t;
-    }
-
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-
-    ~TempDir()
-    {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-
-    const std::filesystem::path& path() const { return path_; }
-
-    std::string file(const std::string& name) const
-    {
-        return (path_ / name).string();
-    }
-};
+using TempDir = testSupport::TempDir;
 
 //- Equilibrium of smooth rho, u waves plus a small non-equilibrium part,
 //  so that every term of the collision matters

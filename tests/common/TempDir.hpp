@@ -1,6 +1,7 @@
 /*---------------------------------------------------------------------------*\
-    IoTestDir.hpp -- a fresh temporary directory for one test (mkdtemp),
-    removed with everything in it at the end of the test.
+    TempDir.hpp -- the tests' one temporary directory: a fresh directory
+    <tmp>/<tag>.XXXXXX (mkdtemp: unique even when several test processes
+    run at once), removed with everything in it at the end of the scope.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -10,16 +11,16 @@
 #include <string>
 #include <system_error>
 
-namespace ioTest
+namespace testSupport
 {
 
 class TempDir
 {
 public:
-    TempDir()
+    explicit TempDir(const std::string& tag = "test")
     {
         std::string t = (std::filesystem::temp_directory_path()
-                         / "ioTest.XXXXXX").string();
+                         / (tag + ".XXXXXX")).string();
         if (!::mkdtemp(t.data()))
         {
             throw std::runtime_error("mkdtemp failed for " + t);
@@ -35,13 +36,16 @@ public:
     TempDir& operator=(const TempDir&) = delete;
 
     const std::filesystem::path& path() const { return path_; }
-    std::string operator/(const std::string& name) const
+
+    //- Path of a file in the directory
+    std::string file(const std::string& name) const
     {
         return (path_ / name).string();
     }
+    std::string operator/(const std::string& name) const { return file(name); }
 
 private:
     std::filesystem::path path_;
 };
 
-} // namespace ioTest
+} // namespace testSupport
