@@ -127,21 +127,16 @@ void Hdf5Writer::write(const Simulation& sim)
     // callers catch dem::InputError, as for creating the series
     try
     {
-        io::Hdf5Group g = series_.addStep(id, sim.time());
-        g.dataset("x", {n, 2}, x.data(), "m");
-        g.dataset("v", {n, 3}, v.data(), "m/s");
-        g.dataset("f", {n, 3}, f.data(), "N");
-        g.dataset("d", {n}, d.data(), "m");
-        g.dataset("omega", {n}, w.data(), "rad/s");
-        g.dataset("material", {n}, mat.data(), "1");
-    }
-    catch (const std::runtime_error& e)
-    {
-        throw InputError(e.what());
-    }
-    series_.addFrame(frame(series_.stepName(id), sim.time(), n));
-    try
-    {
+        {
+            io::Hdf5Group g = series_.addStep(id, sim.time());
+            g.dataset("x", {n, 2}, x.data(), "m");
+            g.dataset("v", {n, 3}, v.data(), "m/s");
+            g.dataset("f", {n, 3}, f.data(), "N");
+            g.dataset("d", {n}, d.data(), "m");
+            g.dataset("omega", {n}, w.data(), "rad/s");
+            g.dataset("material", {n}, mat.data(), "1");
+        }   // the step's group is closed before the index names it
+        series_.addFrame(frame(series_.stepName(id), sim.time(), n));
         series_.writeIndex();
     }
     catch (const std::runtime_error& e)
