@@ -8,9 +8,11 @@ add_library(dem STATIC
     neighbour/NeighbourList.cpp
     walls/Wall.cpp
     Simulation.cpp
+    SimulationState.cpp
     packing/Packing.cpp
     io/CaseInput.cpp
     io/Output.cpp
+    io/StateFile.cpp
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # sqrt without the errno branch (values unchanged; the kernels take one

@@ -33,6 +33,7 @@ Description
 
 SourceFiles
     Simulation.cpp
+    SimulationState.cpp
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -40,6 +41,7 @@ SourceFiles
 #include "neighbour/Domain.hpp"
 #include "neighbour/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
+#include "SimulationState.hpp"
 #include "walls/Wall.hpp"
 
 #include <functional>
@@ -124,6 +126,15 @@ public:
 
     //- Recompute forces now (after changing state by hand)
     void computeForces();
+
+    //- The dynamic state, for a checkpoint (SimulationState.cpp)
+    SimulationState state() const;
+
+    //- Continue from a state taken by state() on the same set-up (same
+    //  particles, radii and walls; sets up first if needed): the run goes
+    //  on bitwise as the one the state was taken from.  Throws InputError
+    //  naming what does not match.
+    void restore(const SimulationState& s);
 
 private:
     //- Law index of every material pair in use (walls included); throws

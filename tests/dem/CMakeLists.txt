@@ -14,6 +14,7 @@ add_executable(TestDem
     TestCaseInput.cpp
     TestOutput.cpp
     TestCoupling.cpp
+    TestState.cpp
 )
 target_link_libraries(TestDem PRIVATE dem nlohmann_json::nlohmann_json
     GTest::gtest_main)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace dem
@@ -241,6 +242,23 @@ void NeighbourList::updatePairConstants(const ParticleSet& p)
         e.reff = p.radius[e.i]*p.radius[e.j]/(p.radius[e.i] + p.radius[e.j]);
     }
     constVersion_ = p.version;
+}
+
+
+void NeighbourList::restore
+(
+    std::vector<PairEntry> pairs,
+    std::vector<Vec2> xBuild,
+    std::vector<double> rBuild,
+    long builds,
+    const ParticleSet& p
+)
+{
+    pairs_ = std::move(pairs);
+    xBuild_ = std::move(xBuild);
+    rBuild_ = std::move(rBuild);
+    nBuilds_ = builds;
+    updatePairConstants(p);
 }
 
 

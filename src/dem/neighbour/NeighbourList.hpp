@@ -76,6 +76,21 @@ public:
     //- Drop all pairs and history
     void clear();
 
+    //- Positions and radii at the last build (checkpoints)
+    const std::vector<Vec2>& buildPositions() const { return xBuild_; }
+    const std::vector<double>& buildRadii() const { return rBuild_; }
+
+    //- Put back a list saved from pairs(), buildPositions(), buildRadii()
+    //  and builds() (a checkpoint), with the pair constants recomputed
+    void restore
+    (
+        std::vector<PairEntry> pairs,
+        std::vector<Vec2> xBuild,
+        std::vector<double> rBuild,
+        long builds,
+        const ParticleSet& p
+    );
+
 private:
     double skin_;
     std::vector<PairEntry> pairs_;
