@@ -95,6 +95,11 @@ foreach(tut seepageRVE settling upwardSeepage fluidisedBed)
         LABELS "openfoam"
         ENVIRONMENT "${cfdDemEnv};CFDDEM_OUT=${CMAKE_BINARY_DIR}/tests/cfdDemFoam2D/${tut}-test;DRAGCALC=$<TARGET_FILE:dragCalc>")
 endforeach()
+add_test(NAME cfdDemFoam2D.restart.continuesAsUninterrupted
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/cfdDemFoam2D/restartTest)
+set_tests_properties(cfdDemFoam2D.restart.continuesAsUninterrupted PROPERTIES
+    LABELS "openfoam"
+    ENVIRONMENT "${cfdDemEnv};CFDDEM_OUT=${CMAKE_BINARY_DIR}/tests/cfdDemFoam2D/restart-test")
 add_test(NAME cfdDemFoam2D.parallel.serialAndTwoRanksAgree
          COMMAND ${CMAKE_SOURCE_DIR}/tests/cfdDemFoam2D/parallelTest)
 set_tests_properties(cfdDemFoam2D.parallel.serialAndTwoRanksAgree PROPERTIES

@@ -59,13 +59,20 @@ int main(int argc, char *argv[])
 
     #include "setRootCaseLists.H"
     #include "createTime.H"
+    // A start time left by an interrupted write is refused before any
+    // field is read; a restart continues at the exact time of uniform/time
+    demCoupling::checkStartTime(runTime);
     #include "createMesh.H"
     #include "createControl.H"
     #include "createFields.H"
     #include "initContinuityErrs.H"
 
-    // The initial particles beside the initial fields (ParaView)
-    coupling.write(true);
+    // The initial particles beside the initial fields (ParaView); a
+    // restart's start time has them already
+    if (!coupling.restarted())
+    {
+        coupling.write(true);
+    }
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -100,8 +107,9 @@ int main(int argc, char *argv[])
         }
 
         const bool steady = coupling.writeSeries(alphaPhi);
-        coupling.write();
+        // Fields first: the DEM state written last marks the time complete
         runTime.write();
+        coupling.write();
 
         // Progress: time, step, force, fluxes, steady measure, ETA
         const scalar elapsed = clock.elapsedTime();

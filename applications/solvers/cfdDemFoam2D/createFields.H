@@ -50,7 +50,9 @@ demCoupling coupling(mesh, rho, nu, g.value());
 volScalarField& alpha = coupling.voidfraction();
 
 // Face void fraction and fluxes: phi of the interstitial velocity,
-// alphaPhi = alphaf phi the superficial (volume) flux of continuity
+// alphaPhi = alphaf phi the superficial (volume) flux of continuity (read
+// at a restart: the momentum equation's convection uses the last step's,
+// which alphaf phi reproduces only to round-off)
 surfaceScalarField alphaf("alphaf", fvc::interpolate(alpha));
 
 surfaceScalarField phi
@@ -73,7 +75,7 @@ surfaceScalarField alphaPhi
         "alphaPhi",
         runTime.timeName(),
         mesh,
-        IOobject::NO_READ,
+        IOobject::READ_IF_PRESENT,
         IOobject::AUTO_WRITE
     ),
     alphaf*phi
@@ -83,3 +85,10 @@ label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, pimple.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p.name());
+
+// Boundary values as the running solver holds them, whatever wrote the
+// start time: decomposePar gives processor patches interpolated values,
+// the solver their neighbour cells' (a decomposed restart then continues
+// as the parallel run would)
+U.correctBoundaryConditions();
+p.correctBoundaryConditions();

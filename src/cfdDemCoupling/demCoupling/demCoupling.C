@@ -127,6 +127,8 @@ Foam::demCoupling::demCoupling
     allFixed_(false),
     writeParticles_(dict_.getOrDefault<bool>("writeParticles", true)),
     steadyTol_(dict_.getOrDefault<scalar>("steadyTolerance", 0)),
+    restart_(hasState(mesh.time())),
+    restartState_(),
     alpha_
     (
         fieldIO(mesh, "voidfraction", true),

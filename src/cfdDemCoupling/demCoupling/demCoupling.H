@@ -86,6 +86,7 @@ SourceFiles
     demCouplingParticles.C  particle input, DEM set-up, particle location
     demCouplingForces.C     void fraction, fluid forces, sub-cycling
     demCouplingIO.C         CSV time series, lagrangian and CSV output
+    demCouplingRestart.C    DEM state of the write times, restart
 
 \*---------------------------------------------------------------------------*/
 
@@ -164,6 +165,12 @@ private:
 
     scalar steadyTol_;
 
+    //- The start time has a DEM state (dem/state.csv): a restart
+    bool restart_;
+
+    //- The state read at a restart, until restored after the DEM set-up
+    std::unique_ptr<dem::SimulationState> restartState_;
+
     // Per particle
     std::vector<geometry::Vec2> xFluid_;
     std::vector<double> rFluid_;
@@ -232,6 +239,23 @@ private:
             const interpolation<vector>& iG
         ) const;
 
+    // Restart (demCouplingRestart.C)
+
+        //- <case>/<time>/dem: the DEM state of a write time
+        static fileName stateDir(const Time& runTime);
+
+        //- The current time folder holds a complete DEM state
+        static bool hasState(const Time& runTime);
+
+        //- Particles of the start time's DEM state (a restart)
+        void readStateParticles(const scalar rhoS);
+
+        //- The state read by readStateParticles, after the DEM set-up
+        void restoreState();
+
+        //- The DEM state of this write time (master; state.csv last)
+        void writeState() const;
+
     // Output (demCouplingIO.C)
 
         void openCsv();
@@ -254,6 +278,11 @@ public:
     demCoupling(const demCoupling&) = delete;
     void operator=(const demCoupling&) = delete;
 
+    //- Before the fields are read: refuse a start time folder left by an
+    //  interrupted write (fields without dem/state.csv), and set the time
+    //  to the exact value of its uniform/time
+    static void checkStartTime(Time& runTime);
+
 
     // Access
 
@@ -268,6 +297,8 @@ public:
         dem::Simulation& dem() { return sim_; }
         const dem::Simulation& dem() const { return sim_; }
         const particleWeights& weights() const { return w_; }
+        //- Started from a written time's DEM state
+        bool restarted() const { return restart_; }
         label nSubSteps() const { return nSub_; }
 
         //- Coefficient of grad p in the fluid momentum equation
@@ -308,7 +339,9 @@ public:
         bool writeSeries(const surfaceScalarField& alphaPhi);
 
         //- Write the particles (lagrangian cloud + CSV) at write times,
-        //  or now if force
+        //  or now if force, and at write times the DEM state for a
+        //  restart.  Call after runTime.write(): the state, written last,
+        //  marks the time folder complete.
         void write(const bool force = false) const;
 
         //- Volume flux [m^3/s] through patch (positive out of the domain)

@@ -58,6 +58,9 @@ void Foam::demCoupling::writeCloud() const
     // Lagrangian cloud of this rank's particles (ParaView: paraFoam, or
     // foamToVTK -> VTK/lagrangian)
     const label n = label(xFluid_.size());
+    // A fresh cloud at every write: numbered from 0, so that a write does
+    // not depend on how many were made before (restart = uninterrupted)
+    particle::particleCount_ = 0;
     IDLList<passiveParticle> list;
     DynamicList<label> ids;
     for (label i = 0; i < n; ++i)
@@ -204,14 +207,27 @@ bool Foam::demCoupling::writeSeries(const surfaceScalarField& alphaPhi)
 void Foam::demCoupling::write(const bool force) const
 {
     const Time& runTime = mesh_.time();
-    if ((!runTime.writeTime() && !force) || !writeParticles_)
+    if (!runTime.writeTime() && !force)
     {
         return;
     }
-    writeCloud();
-    if (Pstream::master())
+    if (writeParticles_)
     {
-        writeParticleCsv();
+        writeCloud();
+        if (Pstream::master())
+        {
+            writeParticleCsv();
+        }
+    }
+    if (runTime.writeTime())
+    {
+        // Every rank has written its fields and cloud before the state
+        // that marks the time folder complete
+        returnReduce(true, andOp<bool>());
+        if (Pstream::master())
+        {
+            writeState();
+        }
     }
 }
 

@@ -32,29 +32,24 @@ void Foam::demCoupling::readParticles(const dictionary& pDict)
             << "entry density " << rhoS << " must be > 0" << exit(FatalIOError);
     }
 
-    // A restart (start time after 0) reads the particles written at the
-    // start time (positions and velocities; contact history starts afresh)
-    fileName file = caseDir/runTime.timeName()/"particles.csv";
-    const bool restart = runTime.value() > 0 && isFile(file);
-    if (restart)
+    // A restart continues from the start time's DEM state (demCouplingRestart.C)
+    if (restart_)
     {
-        Info<< "Restart: particles from " << file << endl;
+        readStateParticles(rhoS);
+        return;
     }
 
-    if (!restart && pDict.found("generator"))
+    if (pDict.found("generator"))
     {
         generateParticles(pDict.subDict("generator"), rhoS);
         return;
     }
 
-    if (!restart)
+    fileName file = pDict.get<fileName>("file");
+    file.expand();
+    if (!file.isAbsolute())
     {
-        file = pDict.get<fileName>("file");
-        file.expand();
-        if (!file.isAbsolute())
-        {
-            file = caseDir/"constant"/file;
-        }
+        file = caseDir/"constant"/file;
     }
     readParticleFile(pDict, file, rhoS);
     Info<< "Read " << sim_.particles.size() << " particles from " << file
@@ -277,6 +272,10 @@ void Foam::demCoupling::setupDEM
             << "entry deltaT " << demDict.get<scalar>("deltaT") << ": "
             << err.what()
             << exit(FatalIOError);
+    }
+    if (restart_)
+    {
+        restoreState();
     }
     Info<< "DEM: " << sim_.particles.size() << " disks of depth "
         << sim_.particles.depth << " m, " << sim_.walls.size() << " walls, "
