@@ -12,10 +12,13 @@ add_library(lbmImb STATIC
     streaming/SplitStep.cpp
     analysis/Diagnostics.cpp
     io/Checkpoint.cpp
+    io/CheckpointFile.cpp
     CaseRunner.cpp
     run/RunSetup.cpp
     run/RunLoop.cpp
     run/RunOutput.cpp
+    run/RunRestart.cpp
+    run/TimeSeries.cpp
     imb/SolidFraction.cpp
     io/UnitConverter.cpp
     io/SteadyState.cpp

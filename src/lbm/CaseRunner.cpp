@@ -7,13 +7,13 @@
 #include "io/UnitConverter.hpp"
 #include "run/RunLoop.hpp"
 #include "run/RunOutput.hpp"
+#include "run/RunRestart.hpp"
 #include "run/RunSetup.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <ostream>
 
 namespace lbm
@@ -63,6 +63,40 @@ PhysicalInput physicalInput(const CaseConfig& c)
 }
 
 
+namespace
+{
+
+//- Check run.restartFrom against the case and restore sim and monitor
+//  from it; everything is refused before any output is opened, so a
+//  finished or another case's run keeps its outputs
+void restart(const CaseConfig& c, const CheckpointIdentity& caseId,
+             Simulation& sim, SteadyState& monitor, std::ostream& log)
+{
+    const CheckpointInfo info = run::checkRestart(c, sim, caseId);
+    if (info.step >= c.maxSteps)
+    {
+        throw CaseError("run.restartFrom: " + c.restartFrom + " is at step "
+            + std::to_string(info.step) + ", which run.maxSteps = "
+            + std::to_string(c.maxSteps) + " has reached: nothing to"
+            " continue (raise run.maxSteps to run on)");
+    }
+    try
+    {
+        run::restoreMonitor(monitor, info.extra);
+        sim.restoreCheckpoint(info);
+    }
+    catch (const std::exception& e)
+    {
+        throw CaseError("run.restartFrom: checkpoint " + c.restartFrom
+            + ": cannot restore its state: " + e.what());
+    }
+    log << "Restarted from " << c.restartFrom << " at step "
+        << sim.stepCount() << "\n";
+}
+
+} // namespace
+
+
 RunResult runCase(const CaseConfig& c, std::ostream& log)
 {
     const auto wall0 = std::chrono::steady_clock::now();
@@ -77,22 +111,12 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
     const LatticeSetup s = run::latticeSetup(c, units);
     const run::Packing pk = run::packing(c, units);
     Simulation sim(s, pk.disks);
-    // The steady-state monitor's memory, stored in the checkpoint (JSON)
-    std::string runnerState;
+    SteadyState monitor(c.steadyWindow, c.steadyTolerance, 2);
+    const CheckpointIdentity caseId = run::caseIdentity(c, units);
     const bool restarted = !c.restartFrom.empty();
     if (restarted)
     {
-        sim.readCheckpoint(c.restartFrom, &runnerState);
-        if (sim.stepCount() >= c.maxSteps)
-        {
-            // refused before any output is opened: the finished run's stays
-            throw CaseError("run.restartFrom: " + c.restartFrom + " is at step "
-                + std::to_string(sim.stepCount()) + ", which run.maxSteps = "
-                + std::to_string(c.maxSteps) + " has reached: nothing to"
-                " continue (raise run.maxSteps to run on)");
-        }
-        log << "Restarted from " << c.restartFrom << " at step "
-            << sim.stepCount() << "\n";
+        restart(c, caseId, sim, monitor, log);
     }
     const double porosityLattice = run::latticePorosity(sim);
     run::logSetup(log, c, s, pk, porosityLattice, units);
@@ -101,17 +125,14 @@ RunResult runCase(const CaseConfig& c, std::ostream& log)
     std::filesystem::create_directories(dir);
     run::writeParticles(dir, c);
     const long restartStep = sim.stepCount();
-    std::ofstream ts = run::openTimeSeries(dir, restarted, restartStep);
+    run::TimeSeries ts(dir, restarted, restartStep, log);
     run::FieldOutput fields(c, units, sim, dir, restarted, restartStep);
-    SteadyState monitor(c.steadyWindow, c.steadyTolerance, 2);
-    if (!runnerState.empty())
-    {
-        run::restoreMonitor(monitor, runnerState);
-    }
+    // The series first: when a checkpoint exists, so do its rows
     auto checkpoint = [&]()
     {
+        ts.sync();
         sim.writeCheckpoint(dir + "/checkpoint.bin",
-                            run::monitorState(monitor));
+                            run::monitorState(monitor), caseId);
     };
 
     const run::LoopEnd end =

@@ -15,7 +15,15 @@
     A run restarted from a checkpoint of step S continues the time series
     and the HDF5/XDMF series in the same output directory: rows and frames
     the interrupted run wrote after S (and its end-of-run frame) are
-    removed first, so that the outputs equal an uninterrupted run's.
+    removed first, so that the outputs equal an uninterrupted run's.  The
+    time series is flushed and fsynced before every checkpoint; on restart
+    it keeps its header and its rows up to and including S, and drops
+    later rows, malformed lines and a partial last line (run/TimeSeries).
+    The checkpoint records what it belongs to (run/RunRestart.hpp: the
+    lattice set-up, the case's physical scales and every disk); a restart
+    from another case's checkpoint, a corrupt or truncated one, or one at
+    or past run.maxSteps is refused (CaseError naming the file, what
+    differs and both values) before any output is opened.
 
     Forces are per unit depth [N/m].  particleForce is the sum of Eq. 17.
     totalForce is the total hydrodynamic force on the packing as the seed

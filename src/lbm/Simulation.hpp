@@ -66,6 +66,7 @@
 #include "field/Grid.hpp"
 #include "field/PdfField.hpp"
 #include "imb/SolidFraction.hpp"
+#include "io/CheckpointFile.hpp"
 #include "particles/Disk.hpp"
 #include "streaming/FluidKernel.hpp"
 
@@ -258,19 +259,32 @@ public:
     //- Reset the populations to equilibrium (rho, u) everywhere
     void initialise(double rho, double ux, double uy);
 
-    // Checkpoint and restart
+    // Checkpoint and restart (format: io/CheckpointFile.hpp)
 
-    //- Write the complete state (populations, step, disks) in binary; a
+    //- Write the complete state (populations, step, disks) atomically; a
     //  run restored from it continues bitwise as the uninterrupted one.
-    //  extra: the caller's own state (bytes), stored with it
+    //  extra: the caller's own state (bytes); caseIdentity: what else the
+    //  checkpoint belongs to (recorded after latticeIdentity())
     void writeCheckpoint(const std::string& path,
-                         const std::string& extra = {}) const;
+                         const std::string& extra = {},
+                         const CheckpointIdentity& caseIdentity = {}) const;
 
-    //- Restore a checkpoint written by the same setup (lattice size, tau
-    //  and collision are checked; throws std::runtime_error otherwise);
-    //  the caller's extra bytes go to *extra if given
+    //- readCheckpointInfo(path) then restoreCheckpoint; the caller's extra
+    //  bytes go to *extra if given.  Throws CheckpointError
     void readCheckpoint(const std::string& path,
                         std::string* extra = nullptr);
+
+    //- Restore a checkpoint that readCheckpointInfo accepted: its lattice
+    //  identity must equal this set-up's (CheckpointError listing what
+    //  differs otherwise); populations, step, layout and the checkpoint's
+    //  disks are taken.  After a failed read the state is undefined
+    void restoreCheckpoint(const CheckpointInfo& info);
+
+    //- The set-up values a checkpoint must match: lattice size,
+    //  boundaries with their densities, collision, tau, Lambda, body
+    //  force and its weighting (not the kernel: AA and pull read each
+    //  other's checkpoints)
+    CheckpointIdentity latticeIdentity() const;
 };
 
 } // namespace lbm

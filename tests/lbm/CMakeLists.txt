@@ -11,8 +11,16 @@ add_executable(TestLbm
     TestCase.cpp
     TestRestartThreads.cpp
     TestKernels.cpp
+    TestCheckpoint.cpp
+    TestRestartCase.cpp
 )
 target_link_libraries(TestLbm PRIVATE lbmImb GTest::gtest_main)
+# TestRestartCase kills a running lbmImb2D (kill -9) and restarts it
+if(TARGET lbmImb2D)
+    add_dependencies(TestLbm lbmImb2D)
+    target_compile_definitions(TestLbm PRIVATE
+        LBMIMB2D_BIN="$<TARGET_FILE:lbmImb2D>")
+endif()
 gtest_discover_tests(TestLbm
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
     TEST_PREFIX lbm.

@@ -1,8 +1,8 @@
 /*---------------------------------------------------------------------------*\
     TestSupport.hpp -- small helpers shared by the lbm tests: a unique
     temporary directory removed at the end of the test (tests run in
-    parallel and by several users, so no fixed names under /tmp), and a
-    smooth non-equilibrium initial state.
+    parallel and by several users, so no fixed names under /tmp), a
+    file's bytes and a smooth non-equilibrium initial state.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -22,6 +24,15 @@ namespace lbmTest
 {
 
 using TempDir = testSupport::TempDir;
+
+//- The bytes of a file (empty if it cannot be read)
+inline std::string fileBytes(const std::filesystem::path& p)
+{
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
 
 //- Equilibrium of smooth rho, u waves plus a small non-equilibrium part,
 //  so that every term of the collision matters

@@ -1,14 +1,12 @@
 /*---------------------------------------------------------------------------*\
-    Checkpoint.cpp -- binary checkpoint and restart of a Simulation
-    (writeCheckpoint, readCheckpoint; format in CheckpointHeader).
+    Checkpoint.cpp -- checkpoint and restart of a Simulation
+    (writeCheckpoint, readCheckpoint, restoreCheckpoint, latticeIdentity)
+    over the format of io/CheckpointFile.hpp.
 \*---------------------------------------------------------------------------*/
 #include "Simulation.hpp"
 
-#include <cstdint>
-#include <cstdio>
-#include <cstring>
-#include <fstream>
-#include <stdexcept>
+#include "io/CheckpointFile.hpp"
+
 #include <string>
 
 namespace lbm
@@ -17,70 +15,60 @@ namespace lbm
 namespace
 {
 
-constexpr char checkpointMagic[8] = {'L', 'B', 'M', 'I', 'M', 'B', '0', '2'};
-
-//- The populations are always stored in the natural layout, so pull and AA
-//  runs read each other's checkpoints; an AA run in the swapped layout
-//  records that, and is restored into it (a run that alternates layouts
-//  continues with the same sequence of sweeps)
-struct CheckpointHeader
+std::string boundaryXName(BoundaryX b)
 {
-    char magic[8];
-    std::int64_t nx, ny, step, nDisks;
-    double tau, Lambda, gx, gy;
-    std::int64_t collision;  // 0 BGK, 1 TRT
-    std::int64_t swapped;    // AA layout at the time of writing
-};
+    return b == BoundaryX::periodic ? "periodic" : "pressure";
+}
+
+std::string boundaryYName(BoundaryY b)
+{
+    return b == BoundaryY::periodic ? "periodic" : "wall";
+}
 
 } // namespace
 
 
-void Simulation::writeCheckpoint(const std::string& path,
-                                 const std::string& extra) const
+CheckpointIdentity Simulation::latticeIdentity() const
 {
-    CheckpointHeader h{};
-    std::memcpy(h.magic, checkpointMagic, 8);
-    h.nx = grid_.nx;
-    h.ny = grid_.ny;
-    h.step = step_;
+    const LatticeSetup& s = setup_;
+    return {
+        {"lattice nx", std::to_string(grid_.nx)},
+        {"lattice ny", std::to_string(grid_.ny)},
+        {"boundary x", boundaryXName(s.bc.x)},
+        {"boundary y", boundaryYName(s.bc.y)},
+        {"inlet density (lattice)", roundTrip(s.bc.rhoIn)},
+        {"outlet density (lattice)", roundTrip(s.bc.rhoOut)},
+        {"collision", s.collision},
+        {"tau", roundTrip(s.tau)},
+        {"magic parameter", roundTrip(s.Lambda)},
+        {"body force x (lattice)", roundTrip(s.gx)},
+        {"body force y (lattice)", roundTrip(s.gy)},
+        {"body force on", s.forceWeighting == ForceWeighting::fluid
+            ? "fluid" : "mixture"}};
+}
+
+
+void Simulation::writeCheckpoint(const std::string& path,
+                                 const std::string& extra,
+                                 const CheckpointIdentity& caseIdentity) const
+{
     reduceForces();
-    h.nDisks = static_cast<std::int64_t>(disks_.size());
-    h.tau = setup_.tau;
-    h.Lambda = setup_.Lambda;
-    h.gx = setup_.gx;
-    h.gy = setup_.gy;
-    h.collision = setup_.collision == "TRT" ? 1 : 0;
-    h.swapped = swapped_ ? 1 : 0;
+    CheckpointInfo info;
+    info.step = step_;
+    info.nx = grid_.nx;
+    info.ny = grid_.ny;
+    // The populations are stored in the natural layout, so pull and AA
+    // runs read each other's checkpoints; an AA run in the swapped layout
+    // records that and is restored into it (the same sequence of sweeps)
+    info.swapped = swapped_;
+    info.identity = latticeIdentity();
+    info.identity.insert(info.identity.end(), caseIdentity.begin(),
+                         caseIdentity.end());
+    info.disks = disks_;
+    info.extra = extra;
     const bool wasSwapped = swapped_;
     naturalLayout();
-    // Write to a temporary name first: a crash never leaves a torn file
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream o(tmp, std::ios::binary);
-        if (!o)
-        {
-            throw std::runtime_error("cannot write checkpoint " + tmp);
-        }
-        o.write(reinterpret_cast<const char*>(&h), sizeof h);
-        for (int i = 0; i < D2Q9::Q; ++i)
-        {
-            o.write(reinterpret_cast<const char*>(pdf_.src(i)),
-                    sizeof(double) * grid_.size());
-        }
-        o.write(reinterpret_cast<const char*>(disks_.data()),
-                sizeof(Disk) * disks_.size());
-        const std::int64_t nExtra = static_cast<std::int64_t>(extra.size());
-        o.write(reinterpret_cast<const char*>(&nExtra), sizeof nExtra);
-        o.write(extra.data(), nExtra);
-        if (!o)
-        {
-            throw std::runtime_error("error writing checkpoint " + tmp);
-        }
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    {
-        throw std::runtime_error("cannot rename checkpoint to " + path);
-    }
+    writeCheckpointFile(path, info, pdf_.src(0));
     if (wasSwapped)
     {
         permuteLayout(true);
@@ -89,58 +77,43 @@ void Simulation::writeCheckpoint(const std::string& path,
 }
 
 
-void Simulation::readCheckpoint(const std::string& path,
-                                std::string* extra)
+void Simulation::restoreCheckpoint(const CheckpointInfo& info)
 {
-    std::ifstream in(path, std::ios::binary);
-    if (!in)
+    const CheckpointIdentity mine = latticeIdentity();
+    CheckpointIdentity theirs;
+    for (const auto& kv : info.identity)
     {
-        throw std::runtime_error("cannot open checkpoint " + path);
+        for (const auto& m : mine)
+        {
+            if (m.first == kv.first) { theirs.push_back(kv); }
+        }
     }
-    CheckpointHeader h{};
-    in.read(reinterpret_cast<char*>(&h), sizeof h);
-    if (!in || std::memcmp(h.magic, checkpointMagic, 8) != 0)
+    const std::vector<std::string> diff = identityDifferences(theirs, mine);
+    if (!diff.empty() || info.nx != grid_.nx || info.ny != grid_.ny)
     {
-        throw std::runtime_error(path + " is not an lbmImb checkpoint");
+        std::string msg = "checkpoint " + info.path
+            + " was written by a different lattice set-up:";
+        for (const std::string& d : diff) { msg += "\n  " + d; }
+        throw CheckpointError(msg);
     }
-    if
-    (
-        h.nx != grid_.nx || h.ny != grid_.ny || h.tau != setup_.tau
-     || h.Lambda != setup_.Lambda || h.gx != setup_.gx || h.gy != setup_.gy
-     || h.collision != (setup_.collision == "TRT" ? 1 : 0)
-    )
-    {
-        throw std::runtime_error
-        (
-            "checkpoint " + path + " was written by a different setup "
-            "(lattice size, tau, Lambda, body force or collision differ)"
-        );
-    }
-    for (int i = 0; i < D2Q9::Q; ++i)
-    {
-        in.read(reinterpret_cast<char*>(pdf_.src(i)),
-                sizeof(double) * grid_.size());
-    }
-    std::vector<Disk> d(static_cast<std::size_t>(h.nDisks));
-    in.read(reinterpret_cast<char*>(d.data()), sizeof(Disk) * d.size());
-    std::int64_t nExtra = 0;
-    in.read(reinterpret_cast<char*>(&nExtra), sizeof nExtra);
-    std::string ex(in && nExtra >= 0 ? static_cast<std::size_t>(nExtra) : 0,
-                   '\0');
-    in.read(ex.data(), static_cast<std::streamsize>(ex.size()));
-    if (!in || nExtra < 0)
-    {
-        throw std::runtime_error("checkpoint " + path + " is truncated");
-    }
-    if (extra) { *extra = std::move(ex); }
-    setDisks(std::move(d), true);
-    step_ = h.step;
+    // Every population is overwritten: the current layout does not matter
     swapped_ = false;
-    if (h.swapped && setup_.kernel == Kernel::AA)
+    readCheckpointPopulations(info, pdf_.src(0));
+    setDisks(info.disks, true);
+    step_ = info.step;
+    if (info.swapped && setup_.kernel == Kernel::AA)
     {
         permuteLayout(true);
         swapped_ = true;
     }
+}
+
+
+void Simulation::readCheckpoint(const std::string& path, std::string* extra)
+{
+    const CheckpointInfo info = readCheckpointInfo(path);
+    restoreCheckpoint(info);
+    if (extra) { *extra = info.extra; }
 }
 
 } // namespace lbm

@@ -165,7 +165,7 @@ void restoreMonitor(SteadyState& monitor, const std::string& state)
 
 LoopEnd runLoop(Simulation& sim, const CaseConfig& c,
                 const UnitConverter& units, SteadyState& monitor,
-                std::ostream& ts, FieldOutput& fields,
+                TimeSeries& ts, FieldOutput& fields,
                 const std::function<void()>& checkpoint, std::ostream& log)
 {
     LoopEnd end;
@@ -192,9 +192,8 @@ LoopEnd runLoop(Simulation& sim, const CaseConfig& c,
         warnMach(sim, c, machWarned, log);
         fields.keep(sim);
         const bool steady = monitor.feed({m.Fx, m.uIn});
-        ts << sim.stepCount() << "," << units.timeToPhysical(sim.stepCount())
-           << "," << m.Fx << "," << m.Fy << "," << m.uIn << "," << m.uOut
-           << "," << monitor.change() << "\n";
+        ts.row(sim.stepCount(), units.timeToPhysical(sim.stepCount()), m.Fx,
+               m.Fy, m.uIn, m.uOut, monitor.change());
         progress.report(sim, c, units, monitor, m, steady, log);
         if (c.fieldsInterval > 0 && sim.stepCount() % c.fieldsInterval == 0)
         {

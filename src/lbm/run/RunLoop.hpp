@@ -11,6 +11,7 @@
 #include "io/SteadyState.hpp"
 #include "io/UnitConverter.hpp"
 #include "run/RunOutput.hpp"
+#include "run/TimeSeries.hpp"
 
 #include <functional>
 #include <iosfwd>
@@ -35,7 +36,7 @@ void restoreMonitor(SteadyState& monitor, const std::string& state);
 //  progress lines and warnings, checkpoint() is called at its interval
 LoopEnd runLoop(Simulation& sim, const CaseConfig& c,
                 const UnitConverter& units, SteadyState& monitor,
-                std::ostream& ts, FieldOutput& fields,
+                TimeSeries& ts, FieldOutput& fields,
                 const std::function<void()>& checkpoint, std::ostream& log);
 
 } // namespace run

@@ -19,30 +19,6 @@ namespace run
 namespace
 {
 
-//- Keep the header and the rows of steps <= last of a time-series CSV
-//  (first column: step); a missing file is left missing
-void keepTimeSeriesUpTo(const std::string& path, long last)
-{
-    std::ifstream in(path);
-    if (!in)
-    {
-        return;
-    }
-    std::string kept, line;
-    bool header = true;
-    while (std::getline(in, line))
-    {
-        if (header || std::strtol(line.c_str(), nullptr, 10) <= last)
-        {
-            kept += line + "\n";
-        }
-        header = false;
-    }
-    in.close();
-    std::ofstream(path, std::ios::trunc) << kept;
-}
-
-
 //- Total force on the packing as the seed defines it (CaseRunner.hpp)
 //  and its pressure-gradient part
 struct ForceSplit
@@ -117,30 +93,6 @@ void writeParticles(const std::string& dir, const CaseConfig& c)
         pc << p.x << "," << p.y << "," << p.d << "," << p.u << "," << p.v
            << "," << p.omega << "\n";
     }
-}
-
-
-std::ofstream openTimeSeries(const std::string& dir, bool restarted,
-                             long restartStep)
-{
-    const std::string tsPath = dir + "/timeSeries.csv";
-    if (restarted)
-    {
-        // Rows the interrupted run wrote after its checkpoint go: the
-        // series then continues as the uninterrupted run's
-        keepTimeSeriesUpTo(tsPath, restartStep);
-    }
-    // A restart into a folder without the series starts a new one
-    const bool continueSeries = restarted && std::filesystem::exists(tsPath)
-        && std::filesystem::file_size(tsPath) > 0;
-    std::ofstream ts(tsPath, continueSeries ? std::ios::app : std::ios::trunc);
-    if (!continueSeries)
-    {
-        ts << "step,time_s,Fx_N_per_m,Fy_N_per_m,inletVelocity_m_s,"
-              "outletVelocity_m_s,change\n";
-    }
-    ts << std::setprecision(10);
-    return ts;
 }
 
 

@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
     RunOutput.hpp -- the files lbm::runCase writes (list and meaning of each
-    in CaseRunner.hpp): particles.csv, timeSeries.csv (continued on a
-    restart), fields.h5/.xmf of the last good state, particleForces.csv
+    in CaseRunner.hpp): particles.csv (timeSeries.csv: run/TimeSeries.hpp),
+    fields.h5/.xmf of the last good state, particleForces.csv
     and summary.json.
 \*---------------------------------------------------------------------------*/
 #pragma once
@@ -33,12 +33,6 @@ std::string humanSeconds(double s);
 //- dir/particles.csv: the packing used (random ones are reproducible
 //  from it)
 void writeParticles(const std::string& dir, const CaseConfig& c);
-
-//- dir/timeSeries.csv, ready for rows: a restart from step restartStep
-//  keeps the header and rows up to that step of an existing series,
-//  otherwise a new series starts with its header
-std::ofstream openTimeSeries(const std::string& dir, bool restarted,
-                             long restartStep);
 
 //- The HDF5 series (if c.hdf5) of the last good state in physical units
 class FieldOutput
