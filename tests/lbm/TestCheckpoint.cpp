@@ -96,7 +96,8 @@ TEST(CheckpointFile, roundTripKeepsTheStateAndRecordsItsIdentity)
     sim.readCheckpoint(path);
     sim.writeCheckpoint(tmp.file("again.chk"), info.extra,
                         {{"case value", "42"}});
-    EXPECT_EQ(lbmTest::fileBytes(tmp.file("again.chk")), lbmTest::fileBytes(path));
+    EXPECT_EQ(lbmTest::fileBytes(tmp.file("again.chk")),
+              lbmTest::fileBytes(path));
 }
 
 TEST(CheckpointFile, everyFlippedByteIsRefused)

@@ -133,8 +133,8 @@ TEST(RestartCase, checkpointOfOtherParticlesIsRefusedBeforeAnyOutput)
     for (const auto& [particles, expected] : variants)
     {
         SCOPED_TRACE(expected);
-        const std::string m =
-            refusal(d, caseJson(d, particles, 200, "out", "out/checkpoint.bin"));
+        const std::string m = refusal(d, caseJson(d, particles, 200, "out",
+                                                  "out/checkpoint.bin"));
         EXPECT_NE(m.find("run.restartFrom: checkpoint " + ck
                          + " belongs to another case"), std::string::npos)
             << m;
@@ -235,7 +235,8 @@ TEST(RestartCase, timeSeriesOfAKilledRunIsTrimmedToTheCheckpoint)
         << "225,1,2,3,4,5,6\n" << "2\n" << "#garbage\n" << "250,0.00";
     j = caseJson(d, threeDisks, 300, "out", "out/checkpoint.bin");
     runJson(d, j);
-    EXPECT_EQ(lbmTest::fileBytes(ts), lbmTest::fileBytes(d / "full" / "timeSeries.csv"));
+    EXPECT_EQ(lbmTest::fileBytes(ts),
+              lbmTest::fileBytes(d / "full" / "timeSeries.csv"));
     // The trim alone, and the rows it keeps
     std::ofstream(ts, std::ios::trunc) << at200 << "2\n225,1,2,3,4,5,6\n1";
     const run::SeriesTrim t = run::trimTimeSeries(ts, 200);

@@ -137,11 +137,12 @@ std::string hex(std::uint32_t v)
 std::uint32_t crcOf(std::istream& in, std::uint64_t n, const std::string& name)
 {
     boost::crc_32_type crc;
-    std::vector<char> buf(static_cast<std::size_t>(std::min<std::uint64_t>(n, chunkBytes)));
+    std::vector<char> buf(std::size_t(std::min<std::uint64_t>(n, chunkBytes)));
     in.seekg(0);
     for (std::uint64_t done = 0; done < n;)
     {
-        const std::size_t k = std::size_t(std::min<std::uint64_t>(n - done, buf.size()));
+        const std::size_t k =
+            std::size_t(std::min<std::uint64_t>(n - done, buf.size()));
         if (!in.read(buf.data(), std::streamsize(k)))
         {
             throw CheckpointError("cannot read checkpoint " + name
@@ -168,12 +169,12 @@ std::uint64_t readPrefix(std::istream& in, std::uint64_t length,
         throw CheckpointError(name + " is not an lbmImb checkpoint (its"
             " first bytes are not \"LBMIMB\")");
     }
-    if (length < 8 || std::memcmp(p + 6, version, 2) != 0)
+    if (length >= 8 && std::memcmp(p + 6, version, 2) != 0)
     {
         throw CheckpointError("checkpoint " + name + " has format version "
-            + (length < 8 ? std::string("?") : std::string(p + 6, 2))
-            + "; this lbmImb2D reads version 03 only (restart that run with"
-            " the build that wrote it, or from the start)");
+            + std::string(p + 6, 2) + "; this lbmImb2D reads version 03 only"
+            " (restart that run with the build that wrote it, or from the"
+            " start)");
     }
     if (length < prefixBytes + crcBytes)
     {
@@ -226,7 +227,10 @@ void parseLattice(Cursor& cur, CheckpointInfo& info)
     const std::int64_t nx = cur.get<std::int64_t>("nx");
     const std::int64_t ny = cur.get<std::int64_t>("ny");
     const std::int64_t swapped = cur.get<std::int64_t>("layout flag");
-    if (info.step < 0) { cur.fail("negative step " + std::to_string(info.step)); }
+    if (info.step < 0)
+    {
+        cur.fail("negative step " + std::to_string(info.step));
+    }
     if (nx < 2 || ny < 2 || nx > INT_MAX || ny > INT_MAX)
     {
         cur.fail("lattice " + std::to_string(nx) + " x " + std::to_string(ny)
@@ -326,7 +330,8 @@ void writeCheckpointFile(const std::string& path, const CheckpointInfo& info,
     {
         for (std::uint64_t done = 0; done < n; done += chunkBytes)
         {
-            const std::size_t k = std::size_t(std::min<std::uint64_t>(n - done, chunkBytes));
+            const std::size_t k =
+                std::size_t(std::min<std::uint64_t>(n - done, chunkBytes));
             crc.process_bytes(p + done, k);
             out.write(std::string(p + done, k));
         }
