@@ -5,10 +5,9 @@
 #include "particles/RandomPacking.hpp"
 
 #include "caseSchema.hpp"
+#include "machineMemory.hpp"
 
 #include <nlohmann/json.hpp>
-
-#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -163,8 +162,7 @@ bool refuseLatticeSize(const CaseConfig& c, io::Problems& errors)
         return true;
     }
     const double need = latticeBytes(nx*ny, c.kernel);
-    const double have = double(::sysconf(_SC_PHYS_PAGES))
-        *double(::sysconf(_SC_PAGE_SIZE));
+    const double have = io::physicalMemoryBytes();
     if (have > 0 && need > have)
     {
         const double GiB = 1024.0*1024.0*1024.0;
