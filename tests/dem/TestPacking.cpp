@@ -11,6 +11,8 @@
 #include "TestHelpers.hpp"
 #include "packing/Packing.hpp"
 
+#include "machineMemory.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -393,5 +395,271 @@ TEST(DemPack, seedTable1PackingsKeepClearOfTheEnds)
         EXPECT_GE(x[i].x() - 0.5*d[i], 3e-4 - 1e-4*d[i]) << i;
         EXPECT_LE(x[i].x() + 0.5*d[i], 0.08 - 3e-4 + 1e-4*d[i]) << i;
     }
+}
+#endif
+
+
+namespace
+{
+
+// demPack's default box (8 x 2 cm, periodic in y, walls in x)
+PackingRequest defaultBoxDeposition()
+{
+    PackingRequest r;
+    r.method = PackingRequest::Method::deposition;
+    r.box.lo = Vec2(0.0, 0.0);
+    r.box.hi = Vec2(0.08, 0.02);
+    r.box.periodicY = true;
+    r.count = 50;
+    r.diameter = 2e-3;
+    return r;
+}
+
+// The message of the error E makePacking(r) throws ("" if none)
+template<class E>
+std::string packingError(const PackingRequest& r)
+{
+    try
+    {
+        makePacking(r);
+    }
+    catch (const E& e)
+    {
+        return e.what();
+    }
+    return std::string();
+}
+
+} // namespace
+
+
+// The defaults of a deposition (demPack --method deposition -n 50 -d 2e-3)
+// come to rest: fewer disks than fill a row leave gaps, and over a gap an
+// arch of three disks creeps open (the lower disks roll on the floor) until
+// rolling friction holds it; the deposit is within the overlap tolerance
+// (checked again independently) and on the floor
+TEST(Packing, defaultDepositionComesToRest)
+{
+    const PackingRequest r = defaultBoxDeposition();
+    const Packing p = makePacking(r);
+    ASSERT_EQ(p.x.size(), 50u);
+    EXPECT_EQ(p.method, "deposition");
+    EXPECT_LE(p.maxOverlap, r.overlapTolerance);
+    EXPECT_LE(maxRelativeOverlap(p.x, p.d, p.box), r.overlapTolerance);
+    for (std::size_t i = 0; i < p.x.size(); ++i)
+    {
+        EXPECT_GE(p.x[i].y() - 0.5*p.d[i], -r.overlapTolerance*p.d[i]) << i;
+        EXPECT_GE(p.x[i].x() - 0.5*p.d[i], -r.overlapTolerance*p.d[i]) << i;
+        EXPECT_LE(p.x[i].x() + 0.5*p.d[i], 0.08 + r.overlapTolerance*p.d[i])
+            << i;
+    }
+    // two rows' worth of disks over 40 places: a loose bed below 3 d
+    EXPECT_LT(p.box.hi.y(), 3.0*r.diameter);
+    EXPECT_GT(p.porosity, 0.2);
+    EXPECT_LT(p.porosity, 0.7);
+}
+
+
+// Without rolling friction that arch never stops (the damping only slows
+// its creep): the settling stops at its simulated-time limit with what did
+// not converge, the measure reached against the target and what to change
+TEST(Packing, depositionSettlingStopsAtItsTimeLimit)
+{
+    PackingRequest r = defaultBoxDeposition();
+    r.rollingFriction = 0.0;
+    r.maxSettleFallTimes = 5.0;
+    const std::string m = packingError<UnreachableTarget>(r);
+    EXPECT_NE(m.find("the deposition did not come to rest within 5 fall"
+                     " times"), std::string::npos) << m;
+    EXPECT_NE(m.find("still moves at"), std::string::npos) << m;
+    EXPECT_NE(m.find("at rest is below"), std::string::npos) << m;
+    EXPECT_NE(m.find("more rolling friction"), std::string::npos) << m;
+}
+
+
+// A wide spread of diameters comes to rest too (the smallest disks set the
+// time step, so it takes longer, not for ever), within the tolerance
+TEST(Packing, polydisperseDepositionComesToRest)
+{
+    PackingRequest r = defaultBoxDeposition();
+    r.box.hi = Vec2(0.02, 0.02);
+    r.box.periodicY = false;
+    r.count = 30;
+    r.diameterSpread = 0.6;
+    const Packing p = makePacking(r);
+    ASSERT_EQ(p.x.size(), 30u);
+    EXPECT_LE(maxRelativeOverlap(p.x, p.d, p.box), r.overlapTolerance);
+}
+
+
+// Long stages write progress lines (stage, step of the stage's length or
+// limit, the convergence measure, the time left); writing them does not
+// change the packing
+TEST(Packing, progressLinesNameStageStepMeasureAndTimeLeft)
+{
+    std::vector<std::string> lines;
+    auto collect = [&](const std::string& s) { lines.push_back(s); };
+    auto count = [&](const std::string& a, const std::string& b)
+    {
+        int n = 0;
+        for (const std::string& l : lines)
+        {
+            n += l.find(a) != std::string::npos
+              && l.find(b) != std::string::npos
+              && l.find("s left") != std::string::npos;
+        }
+        return n;
+    };
+    PackingRequest c = seedBox();
+    c.count = 144;
+    c.diameter = 2e-3;
+    const Packing quiet = makePacking(c);
+    c.progress = collect;
+    c.progressInterval = 0.0;
+    const Packing told = makePacking(c);
+    EXPECT_EQ(quiet.x, told.x);
+    EXPECT_GT(count("compaction growth: step ", "radii at "), 0);
+    EXPECT_GT(count("compaction relaxation: step ", "largest overlap "), 0);
+    EXPECT_GT(count("of at most 400000, largest overlap", "(target 0.0002 d)"),
+              0);
+    lines.clear();
+    PackingRequest d = defaultBoxDeposition();
+    d.progress = collect;
+    d.progressInterval = 0.0;
+    makePacking(d);
+    EXPECT_GT(count("deposition settling: step ", "fastest disk "), 0);
+    EXPECT_GT(count(" m/s (at rest below ", "at most"), 0);
+}
+
+
+// Counts beyond int and requests beyond the machine's memory are refused
+// before anything is allocated; so is a box too small for the disks
+TEST(Packing, oversizedRequestsAreRefused)
+{
+    PackingRequest r = seedBox();
+    r.targetPorosity = 0.5;
+    r.diameter = 1e-9;
+    // (1 - 0.5) 0.08 0.02 / (pi (0.85e-9)^2/4) disks
+    const std::string overflow = packingError<InputError>(r);
+    EXPECT_NE(overflow.find("porosity 0.5 with diameter 1e-09 m needs"
+        " 1.40982e+15 disks in this box, more than the 2147483647"),
+        std::string::npos) << overflow;
+    PackingRequest box = seedBox();
+    box.box.hi = Vec2(0.08, 0.015);
+    box.count = 2;
+    box.diameter = 0.01;
+    const std::string small = packingError<InputError>(box);
+    EXPECT_NE(small.find("box 0.08 x 0.015 m too small for disks of diameter"
+        " up to 0.01 m"), std::string::npos) << small;
+    // 100 disks fit any machine; 1e9 need more than 800 bytes a disk (the
+    // particle state alone is ~150)
+    PackingRequest few = seedBox();
+    few.count = 100;
+    few.diameter = 2e-3;
+    EXPECT_TRUE(memoryShortfall(resolveRequest(few)).empty());
+    PackingRequest big = seedBox();
+    big.count = 1000000000;
+    big.targetPorosity = 0.5;
+    const PackingRequest resolved = resolveRequest(big);
+    EXPECT_GT(packingBytesPerDisk(resolved), 800.0);
+    EXPECT_LT(packingBytesPerDisk(resolved), 2000.0);
+    if (packingBytes(resolved) < io::physicalMemoryBytes())
+    {
+        GTEST_SKIP() << "this machine has the memory for 1e9 disks";
+    }
+    const std::string m = memoryShortfall(resolved);
+    EXPECT_NE(m.find("needs about "), std::string::npos) << m;
+    EXPECT_NE(m.find(" GiB (1000000000 disks of about "), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("more than this machine's "), std::string::npos) << m;
+}
+
+
+#ifdef DEMPACK_EXE
+namespace
+{
+
+// exit status and stdout + stderr of demPack with args, run with at most
+// 2 GB of address space and 120 s (a request that allocates or runs away
+// fails instead of taking the machine)
+std::pair<int, std::string> runDemPack
+(
+    const TempDir& tmp, const std::string& args, const std::string& env = ""
+)
+{
+    const std::string cmd = "ulimit -v 2000000; " + env + " timeout 120 "
+        + std::string(DEMPACK_EXE) + " " + args + " > " + (tmp/"log.txt")
+        + " 2>&1";
+    const int st = std::system(cmd.c_str());
+    std::ifstream is(tmp/"log.txt");
+    std::stringstream ss;
+    ss << is.rdbuf();
+    return {WEXITSTATUS(st), ss.str()};
+}
+
+} // namespace
+
+
+// -n 1e9 (with a porosity, so the disks are small enough to fit the box)
+// is refused at once naming the option, its value, the GiB it needs and
+// the machine's; a porosity and diameter that give more disks than int
+// likewise; nothing is written
+TEST(DemPack, requestBeyondMemoryRefusedBeforeAllocating)
+{
+    const TempDir tmp;
+    const std::string out = tmp/"pack.csv";
+    PackingRequest big = seedBox();
+    big.count = 1000000000;
+    big.targetPorosity = 0.5;
+    big.hydroFactor = 1.0;
+    big.box.periodicY = true;
+    if (packingBytes(resolveRequest(big)) < io::physicalMemoryBytes())
+    {
+        GTEST_SKIP() << "this machine has the memory for 1e9 disks";
+    }
+    const auto n = runDemPack(tmp, "-n 1000000000 -p 0.5 -o " + out);
+    EXPECT_EQ(n.first, 1) << n.second;
+    EXPECT_NE(n.second.find("demPack: --count 1000000000 needs about "),
+              std::string::npos) << n.second;
+    EXPECT_NE(n.second.find(" GiB (1000000000 disks of about "),
+              std::string::npos) << n.second;
+    EXPECT_NE(n.second.find("more than this machine's "), std::string::npos)
+        << n.second;
+    const auto pd = runDemPack(tmp, "-p 0.5 -d 1e-6 -o " + out);
+    EXPECT_EQ(pd.first, 1) << pd.second;
+    EXPECT_NE(pd.second.find("--porosity 0.5 with --diameter 1e-06 m ("
+              "1018591636 disks) needs about "), std::string::npos)
+        << pd.second;
+    const auto overflow = runDemPack(tmp, "-p 0.5 -d 1e-9 -o " + out);
+    EXPECT_EQ(overflow.first, 1) << overflow.second;
+    EXPECT_NE(overflow.second.find("more than the 2147483647 a packing can"
+              " hold"), std::string::npos) << overflow.second;
+    EXPECT_FALSE(std::ifstream(out).good());
+}
+
+
+// The default deposition comes to rest and reports its porosity, the same
+// file on 1 and 2 threads
+TEST(DemPack, defaultDepositionWritesAPacking)
+{
+    const TempDir tmp;
+    const std::string args = "--method deposition -n 50 -d 2e-3 -o ";
+    const auto one = runDemPack(tmp, args + (tmp/"one.csv"),
+                                "OMP_NUM_THREADS=1");
+    EXPECT_EQ(one.first, 0) << one.second;
+    EXPECT_NE(one.second.find("porosity = "), std::string::npos) << one.second;
+    EXPECT_NE(one.second.find("deposition"), std::string::npos) << one.second;
+    const auto two = runDemPack(tmp, args + (tmp/"two.csv"),
+                                "OMP_NUM_THREADS=2");
+    EXPECT_EQ(two.first, 0) << two.second;
+    std::vector<Vec2> x;
+    std::vector<double> d;
+    readCsv(tmp/"one.csv", x, d);
+    EXPECT_EQ(x.size(), 50u);
+    std::ifstream a(tmp/"one.csv"), b(tmp/"two.csv");
+    std::stringstream sa, sb;
+    sa << a.rdbuf();
+    sb << b.rdbuf();
+    EXPECT_EQ(sa.str(), sb.str());
 }
 #endif

@@ -13,7 +13,10 @@ Description
     periodic in y, walls at x = 0 and 0.08 m): 332, 215, 144, 70 disks of
     2 mm, 570 of 1 mm, 63 of 3 mm, 35 of 4 mm.
 
-    Exit status: 0 success, 1 invalid input, 2 target unreachable.
+    Exit status: 0 success; 1 invalid input (also a request beyond int disks
+    or the machine's memory, refused before allocating); 2 target
+    unreachable (also a stage that did not converge within its limit).
+    Long stages write a progress line on stderr every 5 s (--quiet: none).
 
 Usage
     demPack --count 332 --diameter 2e-3 --hydro-factor 0.85 -o pack.csv
@@ -60,6 +63,27 @@ dem::Packing timedPacking(const dem::PackingRequest& r, double& seconds)
     return p;
 }
 
+//- Refuses (naming the options) a request beyond the machine's memory,
+//  before anything is allocated
+void refuseBeyondMemory(const dem::PackingRequest& r)
+{
+    const dem::PackingRequest resolved = dem::resolveRequest(r);
+    const std::string shortfall = dem::memoryShortfall(resolved);
+    if (shortfall.empty()) return;
+    std::ostringstream os;
+    if (r.count > 0)
+    {
+        os << "--count " << r.count;
+    }
+    else
+    {
+        os << "--porosity " << r.targetPorosity << " with --diameter "
+           << r.diameter << " m (" << resolved.count << " disks)";
+    }
+    os << " " << shortfall << "; ask for fewer disks";
+    throw dem::InputError(os.str());
+}
+
 //- Packs between walls set in by endGap from x = 0 and x = length (so that
 //  an LBM pressure inlet/outlet keeps fluid cells in front of every disk),
 //  then reports the porosities over the whole length x height domain
@@ -82,6 +106,7 @@ dem::Packing packWithEndGap
         r.box.lo = dem::Vec2(endGap, r.box.lo.y());
         r.box.hi = dem::Vec2(length - endGap, r.box.hi.y());
     }
+    refuseBeyondMemory(r);
     dem::Packing p = timedPacking(r, seconds);
     if (gap)
     {
@@ -100,7 +125,7 @@ struct Options
     dem::PackingRequest r;
     std::string method = "compaction", periodic = "y", output, table1Dir;
     double length = 0.08, height = 0.02;
-    bool verbose = false;
+    bool verbose = false, quiet = false;
     double endGap = -1.0;   // < 0: default (0, or 3e-4 m for --seed-table1)
 };
 
@@ -157,6 +182,9 @@ void addOptions(CLI::App& app, Options& o)
         ->check(positive)->capture_default_str();
     app.add_option("--friction", r.friction, "deposition: friction")
         ->check(nonNegative)->capture_default_str();
+    app.add_option("--rolling-friction", r.rollingFriction,
+        "deposition: rolling friction (without it disks on the floor roll"
+        " for ever)")->check(nonNegative)->capture_default_str();
     app.add_option("-o,--output", o.output, "output CSV file");
     app.add_option("--seed-table1", o.table1Dir,
         "write the seed paper's seven Table 1 packings into this folder");
@@ -166,7 +194,10 @@ void addOptions(CLI::App& app, Options& o)
         " that lbmImb2D's pressure inlet/outlet accept the packing);"
         " porosity is still reported over the whole box")
         ->check(nonNegative);
-    app.add_flag("-v,--verbose", o.verbose, "progress messages");
+    app.add_flag("-v,--verbose", o.verbose, "messages at each stage");
+    app.add_flag("-q,--quiet", o.quiet,
+        "no progress lines (otherwise one every 5 s of a long stage, on"
+        " stderr)");
 }
 
 //- The seed paper's seven Table 1 packings into o.table1Dir
@@ -273,6 +304,13 @@ int main(int argc, char** argv)
     if (o.verbose)
     {
         o.r.log = [](const std::string& s) { std::cerr << s << '\n'; };
+    }
+    if (!o.quiet)
+    {
+        o.r.progress = [](const std::string& s)
+        {
+            std::cerr << "demPack: " << s << std::endl;
+        };
     }
     try
     {

@@ -1,8 +1,10 @@
 #include "packing/Packing.hpp"
+#include "packing/PackingProgress.hpp"
 
 #include "Simulation.hpp"
 
 #include "csvReader.hpp"
+#include "machineMemory.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -31,6 +33,14 @@ constexpr double hexLimit = 0.90689968211710892;   // pi/(2 sqrt 3)
 void say(const PackingRequest& r, const std::string& s)
 {
     if (r.log) r.log(s);
+}
+
+//- A number in a message, 3 significant digits
+std::string num(double v)
+{
+    std::ostringstream os;
+    os << std::setprecision(3) << v;
+    return os.str();
 }
 
 double solidFraction(const std::vector<double>& d, double area)
@@ -160,19 +170,25 @@ void grow
     double s0, double vRms, long nGrow
 )
 {
+    PackingProgress progress(r, "compaction growth");
     // radii grow every 10 steps (increments of ~1e-4 d)
     for (long s = 1; s <= nGrow; ++s)
     {
+        const double scale = s0 + (1.0 - s0)*double(s)/double(nGrow);
         if (s % 10 == 0 || s == nGrow)
         {
-            const double scale = s0 + (1.0 - s0)*double(s)/double(nGrow);
             for (int i = 0; i < r.count; ++i)
             {
                 sim.particles.setRadius(i, scale*0.5*d[i]);
             }
         }
         sim.step();
-        if (s % 50 == 0) thermostat(sim, r.count, vRms);
+        if (s % 50 == 0)
+        {
+            thermostat(sim, r.count, vRms);
+            progress.report(s, nGrow, true,
+                "radii at " + num(scale) + " of their final size");
+        }
     }
 }
 
@@ -180,6 +196,7 @@ void grow
 //  (or maxRelaxSteps); returns the number of steps
 long relax(Simulation& sim, const PackingRequest& r)
 {
+    PackingProgress progress(r, "compaction relaxation");
     double ov = sim.maxRelativeOverlap();
     long steps = 0;
     while (ov > 2.0*r.overlapTolerance && steps < r.maxRelaxSteps)
@@ -187,6 +204,8 @@ long relax(Simulation& sim, const PackingRequest& r)
         for (int k = 0; k < 200; ++k) sim.step();
         steps += 200;
         ov = sim.maxRelativeOverlap();
+        progress.report(steps, r.maxRelaxSteps, false, "largest overlap "
+            + num(ov) + " d (target " + num(2.0*r.overlapTolerance) + " d)");
     }
     return steps;
 }
@@ -268,7 +287,8 @@ Packing compaction(const PackingRequest& r)
            << " d): largest overlap " << p.maxOverlap
            << " d after " << relaxSteps << " relaxation steps exceeds the "
            << "tolerance " << r.overlapTolerance
-           << " d; random disk packings jam near solid fraction 0.82-0.84";
+           << " d; random disk packings jam near solid fraction 0.82-0.84:"
+           << " ask for fewer or smaller disks (a higher porosity)";
         throw UnreachableTarget(os.str());
     }
     say(r, "compaction: done after " + std::to_string(sim.steps())
@@ -279,21 +299,60 @@ Packing compaction(const PackingRequest& r)
 
 // * * * * * * * * * * * * * * * Deposition  * * * * * * * * * * * * * * * //
 
-//- Steps, 500 at a time, until every disk is slower than vRest after the
-//  fall time; UnreachableTarget if not at rest by 50 fall times
-void settle(Simulation& sim, double fallTime, double vRest)
+//- Index of the fastest disk
+std::size_t fastest(const Simulation& sim)
 {
+    const std::vector<Vec2>& v = sim.particles.v;
+    std::size_t k = 0;
+    for (std::size_t i = 1; i < v.size(); ++i)
+    {
+        if (v[i].squaredNorm() > v[k].squaredNorm()) k = i;
+    }
+    return k;
+}
+
+//- Steps, 500 at a time, until every disk is slower than vRest after the
+//  fall time; from the fall time on, a background damping of rate
+//  4/fallTime (the terminal speed under gravity is then a quarter of the
+//  fall speed: disks still slide into stable places) stops what contacts
+//  alone cannot, a disk rolling on the floor without rolling resistance.
+//  UnreachableTarget if not at rest within maxSettleFallTimes fall times
+void settle
+(
+    Simulation& sim, const PackingRequest& r, double fallTime, double vRest
+)
+{
+    PackingProgress progress(r, "deposition settling");
+    const double tMax = r.maxSettleFallTimes*fallTime;
+    const long maxSteps = static_cast<long>(std::ceil(tMax/sim.dt));
     while (true)
     {
         for (int k = 0; k < 500; ++k) sim.step();
-        if (sim.time() < fallTime) continue;
-        double vmax = 0.0;
-        for (const Vec2& v : sim.particles.v) vmax = std::max(vmax, v.norm());
-        if (vmax < vRest) break;
-        if (sim.time() > 50.0*fallTime)
+        const std::size_t i = fastest(sim);
+        const double vmax = sim.particles.v[i].norm();
+        if (sim.time() >= fallTime)
         {
-            throw UnreachableTarget("deposition did not come to rest");
+            sim.viscousDamping = 4.0/fallTime;
+            if (vmax < vRest) return;
         }
+        if (sim.time() > tMax)
+        {
+            std::ostringstream os;
+            os << "target unreachable: the deposition did not come to rest"
+               << " within " << r.maxSettleFallTimes << " fall times ("
+               << sim.time() << " s simulated, " << sim.steps()
+               << " steps): disk " << i << " (d = "
+               << 2.0*sim.particles.radius[i] << " m) still moves at "
+               << vmax << " m/s, at rest is below " << vRest
+               << " m/s (1e-5 sqrt(g d_min)); more rolling friction or"
+               << " friction, or a smaller diameter spread (the smallest"
+               << " disk sets the time step and the rest speed), settles"
+               << " sooner";
+            throw UnreachableTarget(os.str());
+        }
+        progress.report(sim.steps(), maxSteps, false, "t = " + num(sim.time())
+            + " s, fastest disk " + num(vmax) + " m/s (at rest below "
+            + num(vRest) + " m/s)");
     }
 }
 
@@ -309,6 +368,27 @@ Domain bedRegion(const Simulation& sim, const Domain& box)
     bed.periodicY = false;
     bed.hi.y() = top;
     return bed;
+}
+
+//- The deposit at rest as a packing of its bed; UnreachableTarget if its
+//  largest overlap exceeds the tolerance
+Packing finishDeposit
+(
+    const Simulation& sim, const PackingRequest& r, const Domain& box
+)
+{
+    Packing p = finish(sim, r, bedRegion(sim, box), "deposition");
+    if (p.maxOverlap > r.overlapTolerance)
+    {
+        std::ostringstream os;
+        os << "target unreachable: the deposit came to rest with a largest"
+           << " overlap of " << p.maxOverlap << " d, above the tolerance "
+           << r.overlapTolerance << " d";
+        throw UnreachableTarget(os.str());
+    }
+    say(r, "deposition: at rest after " + std::to_string(sim.steps())
+        + " steps, largest overlap " + num(p.maxOverlap) + " d");
+    return p;
 }
 
 Packing deposition(const PackingRequest& r)
@@ -352,6 +432,7 @@ Packing deposition(const PackingRequest& r)
     const double mMin = rho*pi*0.25*dMin*dMin*sim.particles.depth;
     ContactLaw law = ContactLaw::linearFromStiffness(kn, 0.3, r.friction);
     law.noAttraction = true;
+    law.rollingFriction = r.rollingFriction;
     sim.materials.set(0, law);
     const double tc = law.collisionTime(0.5*mMin, 0.25*dMin, 1.0, 1.0);
     sim.dt = tc/25.0;
@@ -361,8 +442,8 @@ Packing deposition(const PackingRequest& r)
     const double vRest = 1e-5*std::sqrt(r.gravity*dMin);
     say(r, "deposition: " + std::to_string(r.count) + " disks, t_c = "
         + std::to_string(tc) + " s");
-    settle(sim, fallTime, vRest);
-    return finish(sim, r, bedRegion(sim, box), "deposition");
+    settle(sim, r, fallTime, vRest);
+    return finishDeposit(sim, r, box);
 }
 
 } // namespace
@@ -401,6 +482,24 @@ void checkRanges(const PackingRequest& r)
     if (r.count < 0) throw InputError("count must be >= 0");
 }
 
+//- InputError unless each side of the box is at least 2.2 d_max
+void checkBoxSides(const PackingRequest& r)
+{
+    const double dMax = r.diameter*(1.0 + r.diameterSpread);
+    for (int dim = 0; dim < 2; ++dim)
+    {
+        if (r.box.length()[dim] < 2.2*dMax)
+        {
+            std::ostringstream os;
+            os << "box " << r.box.length().x() << " x "
+               << r.box.length().y() << " m too small for disks of"
+               << " diameter up to " << dMax << " m: each side must be at"
+               << " least 2.2 times that";
+            throw InputError(os.str());
+        }
+    }
+}
+
 } // namespace
 
 
@@ -436,6 +535,15 @@ PackingRequest resolveRequest(const PackingRequest& req)
         const double n =
             (1.0 - r.targetPorosity)*A/(0.25*pi*f2*r.diameter*r.diameter
            *d2Factor);
+        if (!(n < std::numeric_limits<int>::max()))
+        {
+            std::ostringstream os;
+            os << "porosity " << r.targetPorosity << " with diameter "
+               << r.diameter << " m needs " << n << " disks in this box,"
+               << " more than the " << std::numeric_limits<int>::max()
+               << " a packing can hold";
+            throw InputError(os.str());
+        }
         r.count = static_cast<int>(std::lround(n));
         if (r.count < 1)
         {
@@ -456,20 +564,76 @@ PackingRequest resolveRequest(const PackingRequest& req)
            << hexLimit;
         throw UnreachableTarget(os.str());
     }
-    for (int dim = 0; dim < 2; ++dim)
-    {
-        if (r.box.length()[dim] < 2.2*r.diameter*(1.0 + r.diameterSpread))
-        {
-            throw InputError("box too small for the disk diameter");
-        }
-    }
+    checkBoxSides(r);
     return r;
+}
+
+
+double packingBytesPerDisk(const PackingRequest& r)
+{
+    // neighbour pairs a disk: half the disks within d_max + skin (skin at
+    // most 0.4 d_min) at the solid fraction of the compacted box, or of
+    // the densest packing for a deposit
+    const double s = r.diameterSpread;
+    const double reach = 1.0 + s + 0.4*(1.0 - s);
+    const double phi = r.method == PackingRequest::Method::deposition
+        ? hexLimit
+        : std::min(hexLimit, r.count*0.25*pi*r.diameter*r.diameter
+              *(1.0 + s*s/3.0)/r.box.area());
+    const double pairs = 2.0*phi*reach*reach;
+    const double walls = 2.0*(!r.box.periodicX) + 2.0*(!r.box.periodicY);
+    // a pair: the list entry twice (a rebuild keeps the old list for the
+    // history), the linked-cell candidate, the force record (force and two
+    // torques), its energy and its crossing-block index
+    const double pair = 2.0*sizeof(PairEntry) + sizeof(std::pair<int, int>)
+        + 4.0*sizeof(double) + sizeof(double) + sizeof(int);
+    // a disk: its state (4 vectors, 10 scalars, material, fixed flag)
+    // twice (vectors grown by doubling), once more for the final overlap
+    // check; the list's build positions and radii; the cell grid (at most
+    // 4 cells a disk, 2 index arrays of them, 2 of disks); each wall's
+    // contact history, force, energy and overlap; the packing's diameters
+    // and result
+    const double state = 4.0*sizeof(Vec2) + 10.0*sizeof(double)
+        + sizeof(int) + sizeof(std::uint8_t);
+    const double disk = 3.0*state + sizeof(Vec2) + sizeof(double)
+        + 10.0*sizeof(int)
+        + walls*(sizeof(ContactHistory) + sizeof(Vec2) + 2.0*sizeof(double))
+        + sizeof(Vec2) + 2.0*sizeof(double);
+    return disk + pairs*pair;
+}
+
+
+double packingBytes(const PackingRequest& r)
+{
+    return double(r.count)*packingBytesPerDisk(r);
+}
+
+
+std::string memoryShortfall(const PackingRequest& r)
+{
+    const double need = packingBytes(r);
+    const double have = io::physicalMemoryBytes();
+    if (!(have > 0.0) || need <= have) return std::string();
+    const double GiB = 1024.0*1024.0*1024.0;
+    std::ostringstream os;
+    os << std::fixed << std::setprecision(1) << "needs about " << need/GiB
+       << " GiB (" << r.count << " disks of about "
+       << std::lround(packingBytesPerDisk(r)) << " bytes: particle state, neighbour pairs with their contact"
+       << " history, contact forces, the packing's arrays), more than this"
+       << " machine's " << have/GiB << " GiB of memory";
+    return os.str();
 }
 
 
 Packing makePacking(const PackingRequest& req)
 {
     const PackingRequest r = resolveRequest(req);
+    const std::string shortfall = memoryShortfall(r);
+    if (!shortfall.empty())
+    {
+        throw InputError("count " + std::to_string(r.count) + " "
+            + shortfall);
+    }
     return r.method == PackingRequest::Method::compaction
          ? compaction(r) : deposition(r);
 }

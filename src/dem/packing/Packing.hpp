@@ -21,7 +21,13 @@ Description
     deposition  (gravity deposition into a box)
         Disks start on a loose random lattice above the box, fall under
         gravity with friction into the box (walls at the bottom and on
-        non-periodic sides) and settle until at rest.
+        non-periodic sides) and settle until at rest: undamped until the
+        top row has had the time to fall, then with a background damping
+        (rate 4 / fall time) that stops the disks contacts alone cannot (a
+        disk rolling on the floor keeps its speed without rolling
+        resistance); at rest when every disk is slower than
+        1e-5 sqrt(g d_min), within maxSettleFallTimes fall times, and the
+        largest overlap must be within overlapTolerance.
 
     Porosity can be computed on a hydrodynamic diameter d_h = f d (the
     seed's convention f = 0.85, validation/seedTable1/README.md):
@@ -30,7 +36,10 @@ Description
     given a target porosity and a count the diameter is solved exactly.
     Targets that need a real solid fraction above the hexagonal limit
     pi/(2 sqrt 3) = 0.9069, or that jam before reaching the final size, are
-    reported as unreachable (UnreachableTarget).
+    reported as unreachable (UnreachableTarget), as is a stage that does not
+    converge within its limit (relaxation steps, settling time).  Counts
+    beyond int and requests beyond the machine's memory are refused before
+    anything is allocated (InputError).
 
 SourceFiles
     Packing.cpp
@@ -77,6 +86,10 @@ struct PackingRequest
     double overlapTolerance = 1e-4;
     //- deposition: sliding friction coefficient
     double friction = 0.5;
+    //- deposition: rolling friction coefficient mu_r (ContactLaw): without
+    //  it a disk on the floor rolls for ever and an arch over a gap creeps
+    //  open at a speed the damping only lowers
+    double rollingFriction = 0.02;
     //- deposition: gravity [m/s^2]
     double gravity = 9.81;
     //- compaction: r.m.s. speed of the growing gas, in d_min per t_c
@@ -86,8 +99,15 @@ struct PackingRequest
     long growthSteps = 0;
     //- compaction: maximum relaxation steps after growth
     long maxRelaxSteps = 400000;
+    //- deposition: simulated-time limit of the settling, in fall times
+    //  (the free-fall time from the top of the initial lattice)
+    double maxSettleFallTimes = 50.0;
     //- progress messages (optional)
     std::function<void(const std::string&)> log;
+    //- progress lines of long stages (optional; PackingProgress.hpp), at
+    //  most one every progressInterval seconds of wall time
+    std::function<void(const std::string&)> progress;
+    double progressInterval = 5.0;
 };
 
 
@@ -115,7 +135,20 @@ double porosity(const std::vector<double>& d, double area, double f = 1.0);
 //  (InputError for bad values, UnreachableTarget for impossible targets)
 PackingRequest resolveRequest(const PackingRequest& req);
 
-//- Generate a packing
+//- Bytes a packing of the resolved request needs at its peak, per disk
+//  and in all (an estimate from the data structures: particle state, the
+//  neighbour pairs with their contact history, contact forces, wall
+//  contacts, the packing's own arrays)
+double packingBytesPerDisk(const PackingRequest& resolved);
+double packingBytes(const PackingRequest& resolved);
+
+//- Empty if the resolved request fits the machine's memory
+//  (io::physicalMemoryBytes), else "needs about X GiB ..., more than this
+//  machine's Y GiB" for the caller to prefix with what set the count
+std::string memoryShortfall(const PackingRequest& resolved);
+
+//- Generate a packing: resolveRequest, then InputError if memoryShortfall,
+//  then the method
 Packing makePacking(const PackingRequest& req);
 
 //- Largest overlap / smaller diameter of a packing (brute-force free:
