@@ -551,6 +551,14 @@ TEST(Packing, oversizedRequestsAreRefused)
     const std::string small = packingError<InputError>(box);
     EXPECT_NE(small.find("box 0.08 x 0.015 m too small for disks of diameter"
         " up to 0.01 m"), std::string::npos) << small;
+    PackingRequest limits = defaultBoxDeposition();
+    limits.maxSettleFallTimes = 0.0;
+    EXPECT_NE(packingError<InputError>(limits).find("maxSettleFallTimes must"
+        " be > 0"), std::string::npos);
+    limits = defaultBoxDeposition();
+    limits.rollingFriction = -0.1;
+    EXPECT_NE(packingError<InputError>(limits).find("rollingFriction must be"
+        " >= 0"), std::string::npos);
     // 100 disks fit any machine; 1e9 need more than 800 bytes a disk (the
     // particle state alone is ~150)
     PackingRequest few = seedBox();

@@ -480,6 +480,16 @@ void checkRanges(const PackingRequest& r)
         throw InputError("overlapTolerance must be > 0");
     }
     if (r.count < 0) throw InputError("count must be >= 0");
+    if (!(r.rollingFriction >= 0.0))
+    {
+        throw InputError("rollingFriction must be >= 0, got "
+            + std::to_string(r.rollingFriction));
+    }
+    if (!(r.maxSettleFallTimes > 0.0) || r.maxRelaxSteps < 0)
+    {
+        throw InputError("maxSettleFallTimes must be > 0 and maxRelaxSteps"
+            " >= 0");
+    }
 }
 
 //- InputError unless each side of the box is at least 2.2 d_max
