@@ -10,6 +10,7 @@
 
 #include "TestHelpers.hpp"
 #include "packing/Packing.hpp"
+#include "packing/PackingProgress.hpp"
 
 #include "machineMemory.hpp"
 
@@ -506,7 +507,7 @@ TEST(Packing, progressLinesNameStageStepMeasureAndTimeLeft)
         {
             n += l.find(a) != std::string::npos
               && l.find(b) != std::string::npos
-              && l.find("s left") != std::string::npos;
+              && l.find(" left") != std::string::npos;
         }
         return n;
     };
@@ -529,6 +530,9 @@ TEST(Packing, progressLinesNameStageStepMeasureAndTimeLeft)
     makePacking(d);
     EXPECT_GT(count("deposition settling: step ", "fastest disk "), 0);
     EXPECT_GT(count(" m/s (at rest below ", "at most"), 0);
+    EXPECT_EQ(PackingProgress::duration(42.4), "42 s");
+    EXPECT_EQ(PackingProgress::duration(1000.0), "17 min");
+    EXPECT_EQ(PackingProgress::duration(18720.0), "5.2 h");
 }
 
 

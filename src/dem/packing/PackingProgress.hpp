@@ -53,13 +53,28 @@ public:
             line, sizeof line, "step %ld of %s%ld, ", done,
             fixedLength ? "" : "at most ", limit
         );
-        char eta[64];
-        std::snprintf
-        (
-            eta, sizeof eta, ", %s %.0f s left",
-            fixedLength ? "about" : "at most", left
-        );
-        r_.progress(stage_ + ": " + line + measure + eta);
+        r_.progress(stage_ + ": " + line + measure + ", "
+            + (fixedLength ? "about " : "at most ") + duration(left)
+            + " left");
+    }
+
+    //- "42 s", "17 min", "5.2 h"
+    static std::string duration(double seconds)
+    {
+        char text[32];
+        if (seconds < 120.0)
+        {
+            std::snprintf(text, sizeof text, "%.0f s", seconds);
+        }
+        else if (seconds < 7200.0)
+        {
+            std::snprintf(text, sizeof text, "%.0f min", seconds/60.0);
+        }
+        else
+        {
+            std::snprintf(text, sizeof text, "%.1f h", seconds/3600.0);
+        }
+        return text;
     }
 
 private:
