@@ -586,12 +586,15 @@ double packingBytesPerDisk(const PackingRequest& r)
     // the densest packing for a deposit
     const double s = r.diameterSpread;
     const double reach = 1.0 + s + 0.4*(1.0 - s);
-    const double phi = r.method == PackingRequest::Method::deposition
+    const bool deposit = r.method == PackingRequest::Method::deposition;
+    const double phi = deposit
         ? hexLimit
         : std::min(hexLimit, r.count*0.25*pi*r.diameter*r.diameter
               *(1.0 + s*s/3.0)/r.box.area());
     const double pairs = 2.0*phi*reach*reach;
-    const double walls = 2.0*(!r.box.periodicX) + 2.0*(!r.box.periodicY);
+    // walls: the non-periodic sides; a deposit has a floor and no lid
+    const double walls = 2.0*(!r.box.periodicX)
+        + (deposit ? 1.0 : 2.0*(!r.box.periodicY));
     // a pair: the list entry twice (a rebuild keeps the old list for the
     // history), the linked-cell candidate, the force record (force and two
     // torques), its energy and its crossing-block index
