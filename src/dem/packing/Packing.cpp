@@ -631,8 +631,9 @@ std::string memoryShortfall(const PackingRequest& r)
     std::ostringstream os;
     os << std::fixed << std::setprecision(1) << "needs about " << need/GiB
        << " GiB (" << r.count << " disks of about "
-       << std::lround(packingBytesPerDisk(r)) << " bytes: particle state, neighbour pairs with their contact"
-       << " history, contact forces, the packing's arrays), more than this"
+       << std::lround(packingBytesPerDisk(r)) << " bytes: particle state,"
+       << " neighbour pairs with their contact history, contact forces, the"
+       << " packing's arrays), more than this"
        << " machine's " << have/GiB << " GiB of memory";
     return os.str();
 }
