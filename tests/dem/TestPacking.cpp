@@ -650,6 +650,24 @@ TEST(DemPack, requestBeyondMemoryRefusedBeforeAllocating)
 }
 
 
+// Progress lines on stderr (here at every check), none with --quiet
+TEST(DemPack, progressLinesUnlessQuiet)
+{
+    const TempDir tmp;
+    const std::string args = "--method deposition -n 50 -d 2e-3"
+        " --progress-interval 0 -o " + (tmp/"pack.csv");
+    const auto told = runDemPack(tmp, args);
+    EXPECT_EQ(told.first, 0) << told.second;
+    EXPECT_NE(told.second.find("demPack: deposition settling: step "),
+              std::string::npos) << told.second;
+    EXPECT_NE(told.second.find(" left\n"), std::string::npos) << told.second;
+    const auto quiet = runDemPack(tmp, args + " --quiet");
+    EXPECT_EQ(quiet.first, 0) << quiet.second;
+    EXPECT_EQ(quiet.second.find("settling"), std::string::npos)
+        << quiet.second;
+}
+
+
 // The default deposition comes to rest and reports its porosity, the same
 // file on 1 and 2 threads
 TEST(DemPack, defaultDepositionWritesAPacking)

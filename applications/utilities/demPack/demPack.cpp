@@ -16,7 +16,8 @@ Description
     Exit status: 0 success; 1 invalid input (also a request beyond int disks
     or the machine's memory, refused before allocating); 2 target
     unreachable (also a stage that did not converge within its limit).
-    Long stages write a progress line on stderr every 5 s (--quiet: none).
+    Long stages write a progress line on stderr every 5 s (--quiet: none;
+    --progress-interval: another interval).
 
 Usage
     demPack --count 332 --diameter 2e-3 --hydro-factor 0.85 -o pack.csv
@@ -196,8 +197,11 @@ void addOptions(CLI::App& app, Options& o)
         ->check(nonNegative);
     app.add_flag("-v,--verbose", o.verbose, "messages at each stage");
     app.add_flag("-q,--quiet", o.quiet,
-        "no progress lines (otherwise one every 5 s of a long stage, on"
-        " stderr)");
+        "no progress lines (otherwise one every --progress-interval seconds"
+        " of a long stage, on stderr)");
+    app.add_option("--progress-interval", r.progressInterval,
+        "seconds between progress lines")
+        ->check(nonNegative)->capture_default_str();
 }
 
 //- The seed paper's seven Table 1 packings into o.table1Dir
