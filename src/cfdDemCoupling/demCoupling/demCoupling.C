@@ -11,6 +11,7 @@ License
 
 #include "demCoupling.H"
 #include "interpolation.H"
+#include "inputChecks.H"
 
 // * * * * * * * * * * * * * * * Static Data  * * * * * * * * * * * * * * * //
 
@@ -69,24 +70,19 @@ Foam::IOobject fieldIO
 
 void Foam::demCoupling::checkBounds() const
 {
-    if (!(alphaMin_ > 0 && alphaMin_ < 1))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "entry alphaMin " << alphaMin_ << ": the lower porosity bound"
-            << " must lie in (0, 1)" << exit(FatalIOError);
-    }
-    if (!(dFactor_ > 0 && dFactor_ <= 1))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "entry hydrodynamicDiameterFactor " << dFactor_
-            << " must lie in (0, 1]" << exit(FatalIOError);
-    }
-    if (!(steadyTol_ >= 0))
-    {
-        FatalIOErrorInFunction(dict_)
-            << "entry steadyTolerance " << steadyTol_ << " must be >= 0"
-            << exit(FatalIOError);
-    }
+    using namespace inputChecks;
+    checkRange(dict_, "alphaMin", alphaMin_, openUnit);
+    checkRange(dict_, "hydrodynamicDiameterFactor", dFactor_, unitOpenLow);
+    checkRange(dict_, "steadyTolerance", steadyTol_, nonNegative);
+    checkRange
+    (
+        dict_.subDict("particles"), "density",
+        dict_.subDict("particles").get<scalar>("density"), positive
+    );
+    // Here, not where the DEM step is matched to it: a fluid step <= 0 is
+    // the controlDict's error, not a sub-cycling one
+    const Time& runTime = mesh_.time();
+    checkRange(runTime.controlDict(), "deltaT", runTime.deltaTValue(), positive);
 }
 
 
@@ -114,9 +110,9 @@ Foam::demCoupling::demCoupling
         )
     ),
     mesh2D_(mesh),
-    formulation_(formulationNames.get("formulation", dict_)),
-    alphaMin_(dict_.get<scalar>("alphaMin")),
-    dFactor_(dict_.getOrDefault<scalar>("hydrodynamicDiameterFactor", 1)),
+    formulation_(cfdDem::Formulation::modelA),
+    alphaMin_(0),
+    dFactor_(1),
     drag_(),
     voidFraction_(),
     exchange_(),
@@ -125,8 +121,8 @@ Foam::demCoupling::demCoupling
     g_(g),
     nSub_(1),
     allFixed_(false),
-    writeParticles_(dict_.getOrDefault<bool>("writeParticles", true)),
-    steadyTol_(dict_.getOrDefault<scalar>("steadyTolerance", 0)),
+    writeParticles_(true),
+    steadyTol_(0),
     alpha_
     (
         fieldIO(mesh, "voidfraction", true),
@@ -174,6 +170,14 @@ Foam::demCoupling::demCoupling
     warnedRelaxation_(false),
     change_(GREAT)
 {
+    // Every entry is known before any is read: a misspelt key is named as
+    // such, not reported as a missing one or replaced by its default
+    checkEntries();
+    formulation_ = formulationNames.get("formulation", dict_);
+    alphaMin_ = dict_.get<scalar>("alphaMin");
+    dFactor_ = dict_.getOrDefault<scalar>("hydrodynamicDiameterFactor", 1);
+    writeParticles_ = dict_.getOrDefault<bool>("writeParticles", true);
+    steadyTol_ = dict_.getOrDefault<scalar>("steadyTolerance", 0);
     checkBounds();
 
     drag_ = dragModel::New(dict_.subDict("drag"));

@@ -58,9 +58,11 @@ Usage
     particles
     {
         file        "particles.csv"; // in constant/: x,y,d[,vx,vy,omega]
-        // generator { method compaction; porosity 0.8; diameter 2e-3; seed 1; }
+        // or (not both) generator { method compaction; porosity 0.8;
+        //     diameter 2e-3; seed 1; }  // two of count, diameter, porosity
         density     2500;
         fixed       false;
+        maxOverlap  0.05;   // largest overlap / smaller radius (default)
     }
     dem
     {
@@ -81,8 +83,14 @@ Usage
     steadyTolerance 0;               // > 0: stop when force and flux settle
     \endverbatim
 
+    Any other entry, in any of these dictionaries, is a FatalIOError with
+    the closest valid name (demCouplingChecks.C, inputChecks.H); so are
+    unknown particle file columns, coincident disks and overlaps above
+    maxOverlap (not checked for a restart's particles).
+
 SourceFiles
-    demCoupling.C           construction, input checks
+    demCoupling.C           construction, range checks
+    demCouplingChecks.C     unknown entries and columns, overlapping disks
     demCouplingParticles.C  particle input, DEM set-up, particle location
     demCouplingForces.C     void fraction, fluid forces, sub-cycling
     demCouplingIO.C         CSV time series, lagrangian and CSV output
@@ -111,6 +119,11 @@ SourceFiles
 
 #include <memory>
 #include <vector>
+
+namespace io
+{
+    struct CsvTable;
+}
 
 namespace Foam
 {
@@ -197,7 +210,7 @@ private:
 
     // Set-up (demCoupling.C, demCouplingParticles.C)
 
-        //- Range checks of the top-level entries
+        //- Range checks of the top-level entries and of the fluid deltaT
         void checkBounds() const;
 
         //- Particles from the generator, the file or a restart time
@@ -220,6 +233,32 @@ private:
 
         //- Centre cells and the owning rank of every particle
         void locateParticles(const bool startup);
+
+    // Input checks (demCouplingChecks.C)
+
+        //- FatalIOError for an entry of couplingProperties that no reader
+        //  uses (dem.contact: the contact-law family; drag: libdragModels)
+        void checkEntries() const;
+
+        //- FatalIOError for an unknown or missing column of the particle
+        //  file, or a file without particle rows
+        void checkParticleColumns
+        (
+            const dictionary& pDict,
+            const fileName& file,
+            const io::CsvTable& t
+        ) const;
+
+        //- FatalIOError for coincident disks, and for overlaps above
+        //  particles.maxOverlap (relative to the smaller radius); source
+        //  names where the disks come from, lines[i] the file line of
+        //  disk i (empty: generated)
+        void checkOverlaps
+        (
+            const dictionary& pDict,
+            const string& source,
+            const std::vector<std::size_t>& lines
+        ) const;
 
     // Forces (demCouplingForces.C)
 

@@ -11,13 +11,13 @@ License
 
 #include "demCoupling.H"
 #include "OSspecific.H"
+#include "inputChecks.H"
 
 #include "csvReader.hpp"
 #include "packing/Packing.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <cstdint>
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -68,6 +68,7 @@ void Foam::demCoupling::generateParticles
     const scalar rhoS
 )
 {
+    using namespace inputChecks;
     dem::PackingRequest req;
     const word method(gDict.getOrDefault<word>("method", "compaction"));
     if (method == "compaction")
@@ -84,13 +85,23 @@ void Foam::demCoupling::generateParticles
             << "entry method: unknown packing method " << method
             << "; valid: (compaction deposition)" << exit(FatalIOError);
     }
+    // Not given: count and diameter 0, porosity < 0 (dem::PackingRequest)
     req.box = sim_.domain;
     req.count = gDict.getOrDefault<label>("count", 0);
-    req.diameter = gDict.getOrDefault<scalar>("diameter", 0);
-    req.diameterSpread = gDict.getOrDefault<scalar>("diameterSpread", 0);
-    req.targetPorosity = gDict.getOrDefault<scalar>("porosity", -1);
+    if (gDict.found("count"))
+    {
+        checkRange(gDict, "count", req.count, {1, false, inf, true});
+    }
+    req.diameter = getCheckedOrDefault(gDict, "diameter", 0, positive);
+    req.diameterSpread = getCheckedOrDefault
+    (
+        gDict, "diameterSpread", 0, {0, false, 1, true}
+    );
+    req.targetPorosity = getCheckedOrDefault(gDict, "porosity", -1, openUnit);
     req.hydroFactor = dFactor_;
-    req.seed = gDict.getOrDefault<label>("seed", 1);
+    const label seed = gDict.getOrDefault<label>("seed", 1);
+    checkRange(gDict, "seed", seed, nonNegative);
+    req.seed = std::uint64_t(seed);
     dem::Packing pk;
     try
     {
@@ -105,6 +116,7 @@ void Foam::demCoupling::generateParticles
     {
         sim_.particles.add(pk.x[i], pk.d[i], rhoS);
     }
+    checkOverlaps(gDict.parent(), "particle generator (" + method + ")", {});
     Info<< "Generated " << pk.x.size() << " particles (" << method
         << ", porosity " << pk.hydroPorosity << ")" << endl;
 }
@@ -117,27 +129,23 @@ void Foam::demCoupling::readParticleFile
     const scalar rhoS
 )
 {
-    std::ifstream is(file);
-    if (!is)
-    {
-        FatalIOErrorInFunction(pDict)
-            << "entry file: cannot read particle file " << file
-            << exit(FatalIOError);
-    }
-    std::stringstream ss;
-    ss << is.rdbuf();
+    io::CsvTable t;
     try
     {
-        const io::CsvTable t = io::parseCsv(ss.str());
+        // Refuses a missing, empty or non-regular file (a directory)
+        t = io::readCsvFile(file);
+    }
+    catch (const io::CsvError& e)
+    {
+        FatalIOErrorInFunction(pDict)
+            << "entry file: " << e.what() << exit(FatalIOError);
+    }
+    checkParticleColumns(pDict, file, t);
+    try
+    {
         const auto cx = t.column("x");
         const auto cy = t.column("y");
         const auto cd = t.column("d");
-        if (!cx || !cy || !cd)
-        {
-            FatalIOErrorInFunction(pDict)
-                << "entry file: " << file << " needs the columns x, y, d"
-                << " (optional vx, vy, omega)" << exit(FatalIOError);
-        }
         const auto cvx = t.column("vx");
         const auto cvy = t.column("vy");
         const auto com = t.column("omega");
@@ -165,11 +173,14 @@ void Foam::demCoupling::readParticleFile
             << "entry file: " << file << ": line " << label(e.line()) << ": "
             << e.what() << exit(FatalIOError);
     }
-    catch (const std::exception& e)
+
+    // A restart's file (the run's own output at its start time) holds the
+    // run's contact overlaps: the check is for the input packing
+    const Time& runTime = mesh_.time();
+    const fileName caseDir = runTime.rootPath()/runTime.globalCaseName();
+    if (file != caseDir/runTime.timeName()/"particles.csv")
     {
-        FatalIOErrorInFunction(pDict)
-            << "entry file: " << file << ": " << e.what()
-            << exit(FatalIOError);
+        checkOverlaps(pDict, "entry file: " + file, t.rowLines);
     }
 }
 
@@ -224,11 +235,14 @@ void Foam::demCoupling::setTimeStep(const dictionary& demDict)
             << "entry adjustTimeStep: cfdDemFoam2D needs a fixed fluid time"
             << " step (adjustTimeStep no)" << exit(FatalIOError);
     }
+    // The fluid step is > 0 (checkBounds)
     const scalar dtF = runTime.deltaTValue();
-    const scalar dtD = demDict.get<scalar>("deltaT");
+    const scalar dtD =
+        inputChecks::getChecked(demDict, "deltaT", inputChecks::positive);
     const scalar ratio = dtF/dtD;
-    nSub_ = label(std::round(ratio));
-    if (!(dtD > 0) || nSub_ < 1 || mag(ratio - nSub_) > 1e-9*ratio)
+    // A ratio beyond label is no whole number: not rounded into one
+    nSub_ = ratio >= 0.5 && ratio < labelMax ? label(std::round(ratio)) : 0;
+    if (nSub_ < 1 || mag(ratio - nSub_) > 1e-9*ratio)
     {
         FatalIOErrorInFunction(demDict)
             << "entry deltaT " << dtD << " does not divide the fluid time step"

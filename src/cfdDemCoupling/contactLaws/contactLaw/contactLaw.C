@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "contactLaw.H"
+#include "inputChecks.H"
 
 namespace Foam
 {
@@ -17,13 +18,67 @@ namespace Foam
     defineRunTimeSelectionTable(contactLaw, dictionary);
 }
 
-Foam::contactLaw::contactLaw(const dictionary& dict, const word& type)
+const Foam::dictionary& Foam::contactLaw::checked
+(
+    const dictionary& dict,
+    const word& type,
+    const wordList& coeffNames
+)
+{
+    const word coeffsName(type + "Coeffs");
+    for (const entry& e : dict)
+    {
+        if (coeffNames.found(e.keyword()))
+        {
+            FatalIOErrorInFunction(dict)
+                << "entry " << e.keyword() << " in "
+                << inputChecks::where(dict).c_str() << ": a coefficient of "
+                << type << ", it belongs in " << coeffsName << " (the former"
+                << " layout put it beside type, where it is not read); move"
+                << " it into " << coeffsName << " { " << e.keyword()
+                << " ...; }" << exit(FatalIOError);
+        }
+    }
+
+    // The other laws' <type>Coeffs are kept for switching type
+    wordList valid{"type", "restitution", "friction", "rollingFriction"};
+    for (const word& name : dictionaryConstructorTablePtr_->sortedToc())
+    {
+        valid.append(name + "Coeffs");
+    }
+    inputChecks::checkEntries(dict, valid);
+    inputChecks::checkEntries(dict.subOrEmptyDict(coeffsName), coeffNames);
+    return dict;
+}
+
+
+Foam::contactLaw::contactLaw
+(
+    const dictionary& dict,
+    const word& type,
+    const wordList& coeffNames
+)
 :
-    dict_(dict),
+    dict_(checked(dict, type, coeffNames)),
     coeffs_(dict.subOrEmptyDict(type + "Coeffs")),
-    restitution_(dict.get<scalar>("restitution")),
-    friction_(dict.getOrDefault<scalar>("friction", 0)),
-    rollingFriction_(dict.getOrDefault<scalar>("rollingFriction", 0)),
+    restitution_
+    (
+        inputChecks::getChecked(dict, "restitution", inputChecks::unitOpenLow)
+    ),
+    friction_
+    (
+        inputChecks::getCheckedOrDefault
+        (
+            dict, "friction", 0, inputChecks::nonNegative
+        )
+    ),
+    rollingFriction_
+    (
+        inputChecks::getCheckedOrDefault
+        (
+            dict, "rollingFriction", 0, inputChecks::nonNegative
+        )
+    ),
     law_()
 {}
 

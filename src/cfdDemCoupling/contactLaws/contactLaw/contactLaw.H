@@ -20,24 +20,30 @@ Description
     Entries common to all laws sit in the contact dictionary itself; the
     law's own parameters in its <type>Coeffs sub-dictionary.  The former
     selection keyword 'model' is a FatalIOError naming 'type' and the valid
-    names.
+    names.  Every entry is checked (inputChecks.H): an unknown key of the
+    contact dictionary or of the law's <type>Coeffs is a FatalIOError with
+    the closest valid name and the valid list; a coefficient of the law
+    left in the contact dictionary (the former layout) is refused saying it
+    belongs in <type>Coeffs; every number must be finite and in its range.
+    The <type>Coeffs of the other laws are allowed (kept for switching
+    type) and not read.
 
 Usage
     \verbatim
     contact
     {
         type            linearSpringDashpot;  // | hertzMindlin
-        restitution     0.5;        // normal coefficient of restitution
-        friction        0.3;        // Coulomb coefficient (default 0)
-        rollingFriction 0;          // rolling resistance mu_r (default 0)
+        restitution     0.5;        // normal coefficient of restitution, (0, 1]
+        friction        0.3;        // Coulomb coefficient, >= 0 (default 0)
+        rollingFriction 0;          // rolling resistance mu_r, >= 0 (default 0)
         linearSpringDashpotCoeffs
         {
-            collisionTime   2e-4;   // [s], or stiffness [N/m]
+            collisionTime   2e-4;   // [s], or stiffness [N/m]: one of them
         }
         hertzMindlinCoeffs
         {
-            youngModulus    1e7;    // [Pa]
-            poissonRatio    0.3;
+            youngModulus    1e7;    // [Pa], > 0
+            poissonRatio    0.3;    // (-1, 0.5)
         }
     }
     \endverbatim
@@ -81,6 +87,15 @@ protected:
     //- The framework-free law built by the derived class
     dem::ContactLaw law_;
 
+    //- The contact dictionary after the checks of its entries and of
+    //  those of <type>Coeffs (see Description)
+    static const dictionary& checked
+    (
+        const dictionary& dict,
+        const word& type,
+        const wordList& coeffNames
+    );
+
 
 public:
 
@@ -95,8 +110,15 @@ public:
         (dict, particles)
     );
 
-    //- Construct from the contact dictionary and the law's type name
-    contactLaw(const dictionary& dict, const word& type);
+    //- Construct from the contact dictionary, the law's type name and
+    //  the names of the coefficients it reads from <type>Coeffs (the
+    //  dictionaries are checked before anything is read)
+    contactLaw
+    (
+        const dictionary& dict,
+        const word& type,
+        const wordList& coeffNames
+    );
 
     contactLaw(const contactLaw&) = delete;
     void operator=(const contactLaw&) = delete;

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "hertzMindlin.H"
+#include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -27,12 +28,14 @@ Foam::contactLaws::hertzMindlin::hertzMindlin
     const dem::ParticleSet&
 )
 :
-    contactLaw(dict, typeName)
+    contactLaw(dict, typeName, {"youngModulus", "poissonRatio"})
 {
+    using namespace inputChecks;
     construct([&]
     {
-        const scalar E = coeffs_.get<scalar>("youngModulus");
-        const scalar nu = coeffs_.get<scalar>("poissonRatio");
+        const scalar E = getChecked(coeffs_, "youngModulus", positive);
+        const scalar nu =
+            getChecked(coeffs_, "poissonRatio", interval{-1, true, 0.5, true});
         return dem::ContactLaw::hertzMindlinFromMaterials
         (
             E, nu, E, nu, restitution_, friction_

@@ -10,6 +10,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "linearSpringDashpot.H"
+#include "inputChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
 namespace Foam
@@ -27,15 +28,24 @@ Foam::contactLaws::linearSpringDashpot::linearSpringDashpot
     const dem::ParticleSet& particles
 )
 :
-    contactLaw(dict, typeName)
+    contactLaw(dict, typeName, {"collisionTime", "stiffness"})
 {
+    using namespace inputChecks;
+    // Exactly one of the two: a second one would be silently ignored
+    if (coeffs_.found("stiffness") == coeffs_.found("collisionTime"))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "give exactly one of collisionTime [s] and stiffness [N/m] in "
+            << where(coeffs_).c_str() << exit(FatalIOError);
+    }
     construct([&]
     {
         if (coeffs_.found("stiffness"))
         {
             return dem::ContactLaw::linearFromStiffness
             (
-                coeffs_.get<scalar>("stiffness"), restitution_, friction_
+                getChecked(coeffs_, "stiffness", positive), restitution_,
+                friction_
             );
         }
         // all particles fixed: minMass() is infinite, take the first
@@ -43,8 +53,8 @@ Foam::contactLaws::linearSpringDashpot::linearSpringDashpot
             ? particles.minMass() : particles.mass[0];
         return dem::ContactLaw::linearFromCollisionTime
         (
-            coeffs_.get<scalar>("collisionTime"), restitution_, 0.5*mMin,
-            friction_
+            getChecked(coeffs_, "collisionTime", positive), restitution_,
+            0.5*mMin, friction_
         );
     });
 }

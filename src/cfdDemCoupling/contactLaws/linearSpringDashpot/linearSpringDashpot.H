@@ -24,7 +24,7 @@ Usage
         type            linearSpringDashpot;
         restitution     0.5;
         friction        0.3;
-        linearSpringDashpotCoeffs
+        linearSpringDashpotCoeffs   // exactly one of the two, > 0
         {
             collisionTime   2e-4;   // [s]
             // stiffness    1e4;    // [N/m], instead of collisionTime
