@@ -13,9 +13,11 @@ Description
       straddling cyclic patches and cells smaller than the disks;
     - reciprocity: the force the fluid receives is minus the drag on the
       particles to round-off;
-    - bad input in constant/couplingProperties: each a FatalIOError naming
-      the dictionary (its file) and the key, unknown names listing the
-      valid ones.
+    - bad input in constant/couplingProperties, system/controlDict and the
+      particle file: each a FatalIOError naming the dictionary (its file)
+      and the key, unknown names listing the valid ones and the closest;
+      numbers out of range with the range; unknown particle file columns;
+      coincident and overlapping disks naming both.
 
     Run from the repository root (the test case is
     tests/cfdDemFoam2D/cases/periodicBox, copied to a temporary folder and

@@ -10,7 +10,8 @@ Description
     (src/cfdDemCoupling/contactLaws): the table holds exactly the
     framework-free dem::ContactModel names, each constructs the dem law of
     its name from its <type>Coeffs, and the former keyword 'model' or an
-    unknown type is a FatalIOError listing the valid names.  Linked into
+    unknown type is a FatalIOError listing the valid names; a law's
+    coefficient beside type or an unknown one in <type>Coeffs is refused.  Linked into
     TestCfdDemFoam2D (main there).
 \*---------------------------------------------------------------------------*/
 
@@ -146,6 +147,35 @@ TEST(contactLawSelection, unknownName_isFatalIOErrorListingValidNames)
     for (const std::string& name : tableNames())
     {
         EXPECT_NE(msg.find(name), std::string::npos) << name << " not listed: " << msg;
+    }
+}
+
+TEST(contactLawSelection, coefficientBesideType_isRefusedNamingItsCoeffs)
+{
+    // hertzMindlin's coefficient at the contact level (the former layout)
+    const std::string msg = ioErrorMessage
+    (
+        "type hertzMindlin; restitution 0.5; youngModulus 1e7;"
+        " hertzMindlinCoeffs { youngModulus 1e7; poissonRatio 0.3; }"
+    );
+    for (const char* what : {"youngModulus", "belongs in hertzMindlinCoeffs"})
+    {
+        EXPECT_NE(msg.find(what), std::string::npos) << what << " not in: " << msg;
+    }
+}
+
+TEST(contactLawSelection, unknownCoefficient_namesClosestAndTheLawsList)
+{
+    const std::string msg = ioErrorMessage
+    (
+        "type hertzMindlin; restitution 0.5;"
+        " hertzMindlinCoeffs { youngsModulus 1e7; poissonRatio 0.3; }"
+    );
+    for (const char* what :
+         {"unknown entry 'youngsModulus'", "did you mean 'youngModulus'",
+          "youngModulus, poissonRatio"})
+    {
+        EXPECT_NE(msg.find(what), std::string::npos) << what << " not in: " << msg;
     }
 }
 
