@@ -880,7 +880,7 @@ TEST(badInput, overlappingDisks_namesBothAndTheOverlap_alsoAcrossCyclics)
     expectNames
     (
         m,
-        {"couplingProperties", "particles.csv", "1 pairs",
+        {"couplingProperties", "particles.csv", "1 pair of disks overlaps",
          "maxOverlap 0.05", "particle 0 (line 2, at (0.0005 0.005), d 0.003)",
          "particle 6 (line 8, at (0.0195 0.0065), d 0.003)",
          "overlap by 0.798"}

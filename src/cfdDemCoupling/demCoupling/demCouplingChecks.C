@@ -219,8 +219,9 @@ void Foam::demCoupling::checkOverlaps
     {
         using inputChecks::format;
         FatalIOErrorInFunction(pDict)
-            << source.c_str() << ": " << scan.nOver << " pairs of disks"
-            << " overlap by more than maxOverlap "
+            << source.c_str() << ": " << scan.nOver
+            << (scan.nOver == 1 ? " pair of disks overlaps" : " pairs of disks"
+                " overlap") << " by more than maxOverlap "
             << format(maxOverlap).c_str() << " (in "
             << inputChecks::where(pDict).c_str() << ", relative to the"
             << " smaller radius); the largest: " << pair(scan.worst).c_str()
