@@ -202,6 +202,19 @@ TEST(state, damagedStateFolderIsRefusedNamingTheFile)
     EXPECT_NE(message().find("particles.csv: 99 rows, state.csv says 100"),
               std::string::npos) << message();
 
+    // a count no integer holds
+    writeState(d, a.state(), {});
+    {
+        std::ifstream in(d + "/state.csv");
+        std::string all, line;
+        while (std::getline(in, line))
+        {
+            all += (line.rfind("steps,", 0) == 0 ? "steps,1e300" : line) + "\n";
+        }
+        std::ofstream(d + "/state.csv") << all;
+    }
+    EXPECT_NE(message().find("steps 1e+300 is not a count"), std::string::npos) << message();
+
     // a damaged number
     writeState(d, a.state());
     {

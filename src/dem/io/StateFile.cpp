@@ -280,7 +280,12 @@ void readParticles(const std::string& dir, double n, SimulationState& s)
     }
 }
 
-void readContacts(const std::string& dir, const std::map<std::string, double>& m, SimulationState& s)
+void readContacts
+(
+    const std::string& dir,
+    const std::map<std::string, double>& m,
+    SimulationState& s
+)
 {
     const Table q
     (
@@ -331,11 +336,25 @@ SimulationState readState
 )
 {
     const std::map<std::string, double> m = readEntries(dir);
+    // counts are whole numbers a double holds exactly (below 2^53)
+    auto count = [&](const char* key)
+    {
+        const double v = m.at(key);
+        if (!(v >= 0 && v <= 9007199254740992.0 && v == std::floor(v)))
+        {
+            throw InputError
+            (
+                "state file " + dir + "/" + stateMarkerFile() + ": " + key
+              + " " + num(v) + " is not a count"
+            );
+        }
+        return static_cast<long>(v);
+    };
     SimulationState s;
     s.time = m.at("time");
-    s.steps = static_cast<long>(m.at("steps"));
+    s.steps = count("steps");
     s.dispBound = m.at("dispBound");
-    s.builds = static_cast<long>(m.at("builds"));
+    s.builds = count("builds");
     readParticles(dir, m.at("particles"), s);
     readContacts(dir, m, s);
     if (extras) *extras = m;
