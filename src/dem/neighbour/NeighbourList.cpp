@@ -13,8 +13,10 @@ namespace
 
 int cellIndex(double x, double lo, double h, int n)
 {
-    int c = static_cast<int>(std::floor((x - lo)/h));
-    return std::clamp(c, 0, n - 1);
+    // clamped before the conversion: a disk far outside an open side
+    // (escaped, or a damaged restart state) would overflow the int
+    const double c = std::floor((x - lo)/h);
+    return c <= 0.0 ? 0 : c >= n - 1 ? n - 1 : static_cast<int>(c);
 }
 
 //- Particles sorted into a grid of cells at least cut wide
@@ -35,7 +37,10 @@ CellGrid binParticles(const ParticleSet& p, const Domain& dom, double cut)
     const int maxCells = std::max(1, static_cast<int>(std::sqrt(4.0*n)));
     for (int d = 0; d < 2; ++d)
     {
-        g.nc[d] = std::clamp(static_cast<int>(L[d]/cut), 1, maxCells);
+        g.nc[d] = std::max
+        (
+            1, static_cast<int>(std::min(L[d]/cut, double(maxCells)))
+        );
         g.h[d] = L[d]/g.nc[d];
     }
 
