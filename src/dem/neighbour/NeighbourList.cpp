@@ -14,9 +14,9 @@ namespace
 int cellIndex(double x, double lo, double h, int n)
 {
     // clamped before the conversion: a disk far outside an open side
-    // (escaped, or a damaged restart state) would overflow the int
+    // (escaped, or a damaged restart state; NaN too) would overflow the int
     const double c = std::floor((x - lo)/h);
-    return c <= 0.0 ? 0 : c >= n - 1 ? n - 1 : static_cast<int>(c);
+    return !(c > 0.0) ? 0 : c >= n - 1 ? n - 1 : static_cast<int>(c);
 }
 
 //- Particles sorted into a grid of cells at least cut wide
