@@ -14,6 +14,20 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 enable_testing()
 
+# ./Alltest -sanitize: ASan + UBSan on everything built here (its own build
+# folder, build-sanitize/); CFDDEM_FUZZ (clang) adds libFuzzer's coverage
+# instrumentation and builds the fuzz harnesses (tests/fuzz/README.md)
+option(CFDDEM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CFDDEM_FUZZ "Also build the libFuzzer harnesses of tests/fuzz (clang)" OFF)
+if(CFDDEM_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=all)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(CFDDEM_FUZZ)
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(OpenMP)
 
 add_subdirectory(src/correlations)
@@ -28,5 +42,9 @@ endforeach()
 add_subdirectory(applications/utilities/dragCalc)
 add_subdirectory(applications/utilities/dragFit)
 add_subdirectory(tests)
-add_subdirectory(bench)
+add_subdirectory(tests/fuzz)
+# Benchmarks are not tests: not built with the sanitizers
+if(NOT CFDDEM_SANITIZE)
+    add_subdirectory(bench)
+endif()
 add_subdirectory(validation)

@@ -11,4 +11,7 @@ foreach(dir lbm dem geometry io)
         add_subdirectory(${dir})
     endif()
 endforeach()
-include(foamTests.cmake)
+# The sanitizer build (./Alltest -sanitize) has no OpenFOAM-linked tests
+if(NOT CFDDEM_SANITIZE)
+    include(foamTests.cmake)
+endif()
