@@ -165,6 +165,9 @@ void unknownName
 namespace
 {
 
+//- Largest integer up to which every integer is a double (2^53)
+constexpr double maxExactInteger = 9007199254740992.0;
+
 //- "must be <what>" at path
 void wrongType
 (
@@ -206,6 +209,13 @@ bool checkNumber
     if (k.type == Type::integer && x != std::floor(x))
     {
         wrongType(path, "an integer", v, p);
+        return false;
+    }
+    // The readers take an integer key as a 64-bit integer: 1e300 or
+    // 2^64 - 1 would convert out of range (undefined, or negative)
+    if (k.type == Type::integer && !(std::fabs(x) <= maxExactInteger))
+    {
+        wrongType(path, "an integer of magnitude at most 2^53", v, p);
         return false;
     }
     const bool lowOk = k.loOpen ? x > k.lo : x >= k.lo;

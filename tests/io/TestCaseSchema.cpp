@@ -106,6 +106,19 @@ TEST(CaseSchema, wrongTypesAreNamed)
     EXPECT_TRUE(has(p, "length: must be a number, got \"long\"")) << all(p);
 }
 
+// An integer key beyond 2^53 (1e300, 2^64 - 1) is refused: the readers
+// take it as a 64-bit integer, which it does not fit (fuzzing, tests/fuzz)
+TEST(CaseSchema, integerBeyondTwoToThe53IsRefused)
+{
+    for (const char* v : {"1e300", "18446744073709551615", "-1e19"})
+    {
+        const auto q = problemsOf(std::string(R"({"length": 1, "steps": )") + v + "}");
+        EXPECT_TRUE(has(q, "'steps' must be an integer of magnitude at most 2^53"))
+            << v << ": " << all(q);
+    }
+    EXPECT_TRUE(problemsOf(R"({"length": 1, "steps": 9007199254740992})").empty());
+}
+
 TEST(CaseSchema, rangesOpenAndClosedAtBothEnds)
 {
     // open lower end: 0 is refused, closed upper end: 1 is accepted
