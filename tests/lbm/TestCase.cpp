@@ -116,6 +116,12 @@ TEST(CaseConfig, missingKeysAreNamed)
     j.erase("flow");
     EXPECT_NE(errorOf(j.dump()).find("missing required section 'flow'"),
               std::string::npos);
+    // Without a run section parseCase ended in the JSON library's
+    // out_of_range (found by tests/fuzz/lbmCase)
+    j = nlohmann::json::parse(baseCase, nullptr, true, true);
+    j.erase("run");
+    EXPECT_NE(errorOf(j.dump()).find("missing required section 'run'"),
+              std::string::npos) << errorOf(j.dump());
 }
 
 TEST(CaseConfig, rangesAndTypesAreChecked)

@@ -76,7 +76,7 @@ const io::Schema& caseSchema()
             integer("progressInterval").atLeast(0),
             integer("checkpointInterval").atLeast(0),
             text("restartFrom"),
-        }}),
+        }}).required(),
         object("output", {{
             text("directory"),
             flag("hdf5"),
