@@ -97,11 +97,14 @@ TEST(Statics, pileWallsCarryTotalWeight)
     sim.setup();
     double totalWeight = 0.0;
     for (double mi : sim.particles.mass) totalWeight += mi*g;
-    while (sim.time() < 0.3) sim.step();
+    // 0.4 s: the last rattler's roll has decayed (damping 20 1/s) below
+    // the rest criterion for any compiler's rounding (clang's left one at
+    // 1.75e-10 J after 0.3 s)
+    while (sim.time() < 0.4) sim.step();
     const Vec2 Fw = sim.wallForce(0) + sim.wallForce(1) + sim.wallForce(2);
     EXPECT_NEAR(Fw.y(), -totalWeight, 1e-4*totalWeight);
     EXPECT_NEAR(Fw.x(), 0.0, 1e-4*totalWeight);
-    // settled: only a rattler rolling on the floor remains (v ~ 3e-5 m/s)
+    // settled: at most a rattler rolling slowly on the floor remains
     EXPECT_LT(sim.kineticEnergy(), 1e-11);
     EXPECT_LT(sim.maxRelativeOverlap(), 1e-2);
 }
