@@ -215,10 +215,37 @@ TEST(state, damagedStateFolderIsRefusedNamingTheFile)
     }
     EXPECT_NE(message().find("steps 1e+300 is not a count"), std::string::npos) << message();
 
-    // a damaged number
+    // a damaged number: the second cell of the first pair
     writeState(d, a.state());
     {
-        std::ofstream(d + "/pairs.csv", std::ios::app) << "1,x,0,0,0,0,0,0,0\n";
+        std::ifstream in(d + "/pairs.csv");
+        std::string all, line;
+        std::getline(in, line);
+        all = line + "\n";
+        std::getline(in, line);
+        all += line.substr(0, line.find(',')) + ",x"
+             + line.substr(line.find(',', line.find(',') + 1)) + "\n";
+        while (std::getline(in, line)) all += line + "\n";
+        std::ofstream(d + "/pairs.csv") << all;
     }
-    EXPECT_NE(message().find("pairs.csv"), std::string::npos) << message();
+    EXPECT_NE(message().find("pairs.csv:2: column 'j': 'x'"), std::string::npos)
+        << message();
+
+    // a radius that is not one
+    writeState(d, a.state());
+    {
+        std::ifstream in(d + "/particles.csv");
+        std::string all, line;
+        std::getline(in, line);
+        all = line + "\n";
+        std::getline(in, line);
+        // x,y,vx,vy,r,...: the fifth cell
+        std::size_t c = 0;
+        for (int k = 0; k < 4; ++k) c = line.find(',', c) + 1;
+        all += line.substr(0, c) + "0" + line.substr(line.find(',', c)) + "\n";
+        while (std::getline(in, line)) all += line + "\n";
+        std::ofstream(d + "/particles.csv") << all;
+    }
+    EXPECT_NE(message().find("particles.csv:2: column 'r': 0 is not a radius"),
+              std::string::npos) << message();
 }

@@ -97,9 +97,8 @@ TEST(Statics, pileWallsCarryTotalWeight)
     sim.setup();
     double totalWeight = 0.0;
     for (double mi : sim.particles.mass) totalWeight += mi*g;
-    // 0.4 s: the last rattler's roll has decayed (damping 20 1/s) below
-    // the rest criterion for any compiler's rounding (clang's left one at
-    // 1.75e-10 J after 0.3 s)
+    // 0.4 s: long enough for the last rattler's roll to decay (damping
+    // 20 1/s) below the rest criterion whatever the compiler's rounding
     while (sim.time() < 0.4) sim.step();
     const Vec2 Fw = sim.wallForce(0) + sim.wallForce(1) + sim.wallForce(2);
     EXPECT_NEAR(Fw.y(), -totalWeight, 1e-4*totalWeight);

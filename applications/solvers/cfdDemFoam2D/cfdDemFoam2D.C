@@ -108,6 +108,10 @@ int main(int argc, char *argv[])
 
         const bool steady = coupling.writeSeries(alphaPhi);
         // Fields first: the DEM state written last marks the time complete
+        if (runTime.writeTime())
+        {
+            coupling.discardState();
+        }
         runTime.write();
         coupling.write();
 
@@ -131,6 +135,7 @@ int main(int argc, char *argv[])
         {
             Info<< "Steady: relative change of the hydrodynamic force and"
                 << " flux per step below steadyTolerance; stopping" << endl;
+            coupling.discardState();
             runTime.writeAndEnd();
             coupling.write();
         }

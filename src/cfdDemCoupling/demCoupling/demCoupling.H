@@ -377,6 +377,10 @@ public:
         //  steady criterion (steadyTolerance > 0) is met
         bool writeSeries(const surfaceScalarField& alphaPhi);
 
+        //- Before rewriting a time folder's fields: its old dem/state.csv
+        //  goes first, so an interrupted rewrite is never complete
+        void discardState() const;
+
         //- Write the particles (lagrangian cloud + CSV) at write times,
         //  or now if force, and at write times the DEM state for a
         //  restart.  Call after runTime.write(): the state, written last,

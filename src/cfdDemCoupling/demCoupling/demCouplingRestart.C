@@ -110,6 +110,15 @@ void Foam::demCoupling::readStateParticles(const scalar rhoS)
         (
             new dem::SimulationState(dem::readState(dir, &entries))
         );
+        const dem::SimulationState& s = *restartState_;
+        for (std::size_t i = 0; i < s.x.size(); ++i)
+        {
+            // 2r then r = d/2 is exact: the radius is the one written
+            sim_.particles.add
+            (
+                s.x[i], 2*s.radius[i], rhoS, 0, s.v[i], s.omega[i]
+            );
+        }
     }
     catch (const std::exception& e)
     {
@@ -118,11 +127,6 @@ void Foam::demCoupling::readStateParticles(const scalar rhoS)
             << e.what() << exit(FatalError);
     }
     const dem::SimulationState& s = *restartState_;
-    for (std::size_t i = 0; i < s.x.size(); ++i)
-    {
-        // 2r then r = d/2 is exact: the radius is the one written
-        sim_.particles.add(s.x[i], 2*s.radius[i], rhoS, 0, s.v[i], s.omega[i]);
-    }
     lastForce_ = entries.count("lastForce") ? entries["lastForce"] : -1;
     lastFlux_ = entries.count("lastFlux") ? entries["lastFlux"] : -1;
     change_ = entries.count("change") ? entries["change"] : GREAT;
@@ -143,10 +147,19 @@ void Foam::demCoupling::restoreState()
     {
         FatalErrorInFunction
             << "restart from " << stateDir(mesh_.time()) << ": " << e.what()
-            << " (the case's walls or particles changed since it was"
-            << " written?)" << exit(FatalError);
+            << " (the mesh's walls changed since it was written?)"
+            << exit(FatalError);
     }
     restartState_.reset();
+}
+
+
+void Foam::demCoupling::discardState() const
+{
+    if (Pstream::master())
+    {
+        rm(stateDir(mesh_.time())/dem::stateMarkerFile());
+    }
 }
 
 

@@ -268,7 +268,16 @@ void readParticles(const std::string& dir, double n, SimulationState& s)
     {
         s.x.push_back(p.vec(i, 0));
         s.v.push_back(p.vec(i, 2));
-        s.radius.push_back(p.at(i, 4));
+        const double r = p.at(i, 4);
+        if (!(r > 0))
+        {
+            throw InputError
+            (
+                "state file " + p.path + ":" + std::to_string(p.t.rowLines[i])
+              + ": column 'r': " + num(r) + " is not a radius (> 0)"
+            );
+        }
+        s.radius.push_back(r);
         s.theta.push_back(p.at(i, 5));
         s.omega.push_back(p.at(i, 6));
         s.f.push_back(p.vec(i, 7));

@@ -37,10 +37,9 @@ CellGrid binParticles(const ParticleSet& p, const Domain& dom, double cut)
     const int maxCells = std::max(1, static_cast<int>(std::sqrt(4.0*n)));
     for (int d = 0; d < 2; ++d)
     {
-        g.nc[d] = std::max
-        (
-            1, static_cast<int>(std::min(L[d]/cut, double(maxCells)))
-        );
+        const double cells = L[d]/cut;   // NaN-safe clamp, then convert
+        g.nc[d] = !(cells >= 1.0) ? 1
+                : cells >= maxCells ? maxCells : static_cast<int>(cells);
         g.h[d] = L[d]/g.nc[d];
     }
 
