@@ -558,7 +558,7 @@ TEST(badInput, unreadableParticleFile_namesFileKey)
 
 TEST(badInput, misspeltOptionalKey_namesKeyClosestNameAndValidList)
 {
-    // Before: silently replaced by the default 1
+    // a default must not stand in for a misspelt key
     const std::string m = setupError
     (
         props, "hydrodynamicDiameterFactor 1;", "hydrodynamicDiamterFactor 0.85;"
@@ -623,7 +623,7 @@ TEST(badInput, unknownKeyInEverySubDictionary_namesDictionaryAndClosestName)
 
 TEST(badInput, contactCoefficientBesideCoeffs_saysItBelongsInCoeffs)
 {
-    // Before: the contact-level entry was silently ignored
+    // the former layout must not be ignored
     for (const char* key : {"stiffness 1e4;", "collisionTime 1e-3;"})
     {
         SCOPED_TRACE(key);
@@ -743,7 +743,7 @@ TEST(badInput, hertzMindlinCoefficientsOutOfRange_nameKeyAndRange)
 
 TEST(badInput, negativeOrZeroFluidDeltaT_isAControlDictError)
 {
-    // Before: reported as a DEM step that does not divide the fluid step
+    // the fluid step itself is named, not the DEM sub-cycling
     for (const char* bad : {"-1e-3", "0"})
     {
         SCOPED_TRACE(bad);
@@ -763,7 +763,7 @@ TEST(badInput, negativeOrZeroFluidDeltaT_isAControlDictError)
 
 TEST(badInput, unknownParticleColumn_namesFileColumnClosestAndValid)
 {
-    // Before: ignored, so the disks started at rest
+    // an ignored column would start the disks at rest
     std::string m = setupError(particleFile, "x,y,d,vx,vy,omega", "x,y,d,u,v,omega");
     expectNames
     (
@@ -853,7 +853,7 @@ caseEdit extraDisk(const std::string& row)
 
 TEST(badInput, coincidentDisks_areRefusedEvenWhenOverlapsAreAllowed)
 {
-    // Before: accepted, and the two never separate
+    // coincident disks would never separate
     for (const char* allow : {"fixed       false;", "maxOverlap 100; fixed false;"})
     {
         SCOPED_TRACE(allow);
