@@ -588,18 +588,33 @@ TEST(Packing, oversizedRequestsAreRefused)
 
 
 #ifdef DEMPACK_EXE
+#if defined(__SANITIZE_ADDRESS__)
+#define DEMPACK_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DEMPACK_TEST_ASAN 1
+#endif
+#endif
+#ifndef DEMPACK_TEST_ASAN
+#define DEMPACK_TEST_ASAN 0
+#endif
+
 namespace
 {
 
+// ASan reserves terabytes of address space for its shadow memory: no
+// address-space cap in that build (the time limit stays)
+const char* const addressCap = DEMPACK_TEST_ASAN ? "" : "ulimit -v 2000000; ";
+
 // exit status and stdout + stderr of demPack with args, run with at most
-// 2 GB of address space and 120 s (a request that allocates or runs away
+// 2 GB of address space (addressCap) and 120 s (a request that allocates or runs away
 // fails instead of taking the machine)
 std::pair<int, std::string> runDemPack
 (
     const TempDir& tmp, const std::string& args, const std::string& env = ""
 )
 {
-    const std::string cmd = "ulimit -v 2000000; " + env + " timeout 120 "
+    const std::string cmd = std::string(addressCap) + env + " timeout 120 "
         + std::string(DEMPACK_EXE) + " " + args + " > " + (tmp/"log.txt")
         + " 2>&1";
     const int st = std::system(cmd.c_str());
